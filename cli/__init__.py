@@ -1,3 +1,27 @@
-"""Command-line entry point."""
-def main():
-    print("ok")
+"""`swimgeom` command line: one subcommand per pipeline step, errors as one-line messages."""
+
+import argparse
+import sys
+
+from swimgeom.derivation import ParameterError
+from swimgeom.derivation import cli as derivation_cli
+
+
+def parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="swimgeom", description=__doc__)
+    sub = p.add_subparsers(dest="command", required=True)
+    derivation_cli.add_commands(sub)
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = parser().parse_args(argv)
+    try:
+        return args.func(args)
+    except (ParameterError, ValueError) as exc:
+        print(f"swimgeom {args.command}: error: {exc}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,1 +1,21 @@
-"""Symbolic derivation."""
+"""Symbolic derivation of the three-link swimmer's local connection (stage 1 of the pipeline).
+
+>>> from swimgeom.derivation import derive
+>>> d = derive("low_re")               # closed-form A(r), ξ = −A ṙ, cached on disk
+>>> d.local_connection                  # sympy Matrix 3×2 (rows x, y, θ; columns α1, α2)
+>>> d.numeric(drag_ratio=3).connection(0.3, -0.2)
+"""
+
+from .parameters import PARAMETERS, REGIMES, ParameterError
+from .swimmer import ALPHA, COLUMNS, ROWS, SwimmerDerivation, derive
+
+__all__ = [
+    "ALPHA",
+    "COLUMNS",
+    "PARAMETERS",
+    "REGIMES",
+    "ROWS",
+    "ParameterError",
+    "SwimmerDerivation",
+    "derive",
+]

@@ -1,0 +1,103 @@
+"""`swimgeom inspect` and `swimgeom codegen`: look at and export the derived expressions."""
+
+import argparse
+import json
+import math
+from pathlib import Path
+
+import sympy as sp
+
+from .codegen import c_prefix, generate_c
+from .parameters import DETERMINES, PARAMETERS, REGIMES, STRUCTURAL, ParameterError
+from .swimmer import COLUMNS, ROWS, derive, entry_index
+
+FORMATS = {
+    "pretty": lambda e: sp.pretty(e, use_unicode=True),
+    "latex": sp.latex,
+    "srepr": sp.srepr,
+    "c": lambda e: sp.ccode(e, standard="c99"),
+    "python": sp.pycode,
+}
+
+
+def parse_params(items: list[str]) -> dict[str, str]:
+    out = {}
+    for item in items:
+        name, sep, value = item.partition("=")
+        if not sep or not name:
+            raise ParameterError(f"--param {item!r} must be NAME=VALUE")
+        out[name.strip()] = value.strip()
+    return out
+
+
+def _angle(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"shape angle {text!r} is not a number") from None
+    if not math.isfinite(value):
+        raise argparse.ArgumentTypeError(f"shape angle {text!r} must be finite")
+    return value
+
+
+def inspect(args: argparse.Namespace) -> int:
+    params = parse_params(args.param)
+    d = derive(
+        args.regime, **{k: v for k, v in params.items() if k in STRUCTURAL.get(args.regime, ())}
+    )
+    numeric = {k: v for k, v in params.items() if k not in STRUCTURAL[args.regime]}
+    if args.at is not None:
+        a = d.numeric(**numeric).connection(*args.at)
+        print(json.dumps({"A": (a + 0.0).tolist()}))  # + 0.0: no "-0.0"
+        return 0
+    # substitute only the symbols the given parameters determine; the rest stay symbolic
+    given = {n for name in params for n in DETERMINES[name]}
+    values = {s: v for s, v in d.parameter_values(**numeric).items() if s.name in given}
+    show = FORMATS[args.format]
+    entries = (
+        [entry_index(args.entry)] if args.entry else [(i, j) for i in range(3) for j in range(2)]
+    )
+    for i, j in entries:
+        e = d.local_connection[i, j].xreplace(values)
+        if args.entry:
+            print(show(e))
+        else:
+            print(f"A[{ROWS[i]}, {COLUMNS[j]}] =\n{show(e)}\n")
+    return 0
+
+
+def codegen(args: argparse.Namespace) -> int:
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    for regime in args.regime or REGIMES:
+        d = derive(regime)
+        header, source = generate_c(d)
+        prefix = c_prefix(d)
+        (out / f"{prefix}.h").write_text(header)
+        (out / f"{prefix}.c").write_text(source)
+        print(f"wrote {out / prefix}.h and .c")
+    return 0
+
+
+def add_commands(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("inspect", help="show the local connection A(r) of a regime")
+    p.add_argument("regime", help=f"one of {', '.join(REGIMES)}")
+    p.add_argument("--entry", help="ROW,COL of A: 0-based or names (x|y|theta, alpha1|alpha2)")
+    p.add_argument("--format", choices=sorted(FORMATS), default="pretty")
+    p.add_argument(
+        "--param",
+        action="append",
+        default=[],
+        metavar="NAME=VALUE",
+        help="; ".join(f"{r}: {', '.join(PARAMETERS[r])}" for r in REGIMES),
+    )
+    p.add_argument(
+        "--at", nargs=2, type=_angle, metavar=("ALPHA1", "ALPHA2"), help="print numeric A as JSON"
+    )
+    p.set_defaults(func=inspect)
+    c = sub.add_parser("codegen", help="write the generated C99 evaluators")
+    c.add_argument(
+        "--out", default="results/codegen", help="output folder (default results/codegen)"
+    )
+    c.add_argument("--regime", action="append", choices=REGIMES, help="default: both")
+    c.set_defaults(func=codegen)

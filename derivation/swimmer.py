@@ -1,0 +1,151 @@
+"""The three-link swimmer at low and high Reynolds number: from link tensors to A(r).
+
+``derive(regime, **options)`` returns a :class:`SwimmerDerivation` holding the symbolic link
+Jacobians, link tensors, the local connection A (3×2: rows x, y, θ; columns α1, α2; ξ = −A ṙ)
+and the reduced shape metric M, in closed form. Derivations are cached on disk (see
+:mod:`.cache`); numeric parameters are substituted afterwards by :meth:`SwimmerDerivation.numeric`.
+"""
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from functools import cached_property
+from typing import Any
+
+import sympy as sp
+
+from . import cache, kinematics, tensors
+from .connection import ClosedForm, assemble, connection_and_metric
+from .parameters import PARAMETERS, STRUCTURAL, SYMBOLS, ParameterError, resolve, symbol_values
+
+ALPHA = (sp.Symbol("alpha1", real=True), sp.Symbol("alpha2", real=True))
+ROWS = ("x", "y", "theta")
+COLUMNS = ("alpha1", "alpha2")
+
+
+def three_link_chain() -> list[sp.Matrix]:
+    """Body-velocity Jacobians of three equal links of half-length L, base = middle link."""
+    L = SYMBOLS["low_re"]["L"]
+    return kinematics.chain_jacobians([L, L, L], list(ALPHA), base=1)
+
+
+def link_tensors(regime: str, variant: dict[str, str]) -> list[sp.Matrix]:
+    """The per-link tensor of each link for a regime and its structural variant."""
+    s = SYMBOLS[regime]
+    if regime == "low_re":
+        if variant["drag_model"] == "kinematic_snake":
+            t = tensors.kinematic_snake_constraint(s["L"], s["k"])
+        else:
+            t = tensors.rft_drag(s["L"], s["k"], s["r"])
+    else:
+        t = tensors.ellipse_body_inertia(s["L"], s["b"], s["rho_b"])
+        if variant["added_mass"] != "none":
+            t = t + tensors.ellipse_added_mass(s["L"], s["b"], s["rho"], s["kappa"])
+    return [t] * 3
+
+
+@dataclass(frozen=True)
+class SwimmerDerivation:
+    """Closed-form geometry of one swimmer variant (read-only; build with :func:`derive`)."""
+
+    regime: str
+    variant: dict[str, str]
+    link_jacobians: tuple[sp.Matrix, ...]
+    link_tensors: tuple[sp.Matrix, ...]
+    closed_form: ClosedForm
+    defaults: dict[str, Any]  # numeric parameters given to derive(); numeric() starts from them
+
+    shape = ALPHA
+
+    @property
+    def symbols(self) -> dict[str, sp.Symbol]:
+        """Parameter symbols of this regime, by name (see parameters.SYMBOL_MEANING)."""
+        return dict(SYMBOLS[self.regime])
+
+    @property
+    def free_parameters(self) -> tuple[sp.Symbol, ...]:
+        """Parameter symbols that actually appear in A or M, in the regime's fixed order."""
+        used = set().union(*(e.free_symbols for e in self.closed_form.pieces()))
+        return tuple(s for s in SYMBOLS[self.regime].values() if s in used)
+
+    @cached_property
+    def local_connection(self) -> sp.Matrix:
+        """A(r) as a sympy Matrix (3×2), ξ = −A ṙ."""
+        return self.closed_form.connection / self.closed_form.denominator
+
+    @cached_property
+    def metric(self) -> sp.Matrix:
+        """Reduced shape metric M(r) (2×2): dissipated power (low Re) or 2·KE (high Re) = ṙᵀMṙ."""
+        return self.closed_form.metric / self.closed_form.denominator
+
+    @cached_property
+    def omega(self) -> sp.Matrix:
+        """Ω = Σ JᵢᵀTᵢJᵢ, the (3+2)×(3+2) drag or mass matrix."""
+        return assemble(self.link_jacobians, self.link_tensors)
+
+    def parameter_values(self, **params: Any) -> dict[sp.Symbol, sp.Expr]:
+        """Exact symbol values for user parameters (defaults filled in, validated)."""
+        given = {**self.variant, **self.defaults, **params}
+        for name in STRUCTURAL[self.regime]:
+            if name in params and _structure(self.regime, given[name]) != _structure(
+                self.regime, self.variant[name]
+            ):
+                raise ParameterError(
+                    f"parameter {name}={params[name]!r} needs its own derivation: "
+                    f"derive({self.regime!r}, {name}={params[name]!r})"
+                )
+        return symbol_values(self.regime, resolve(self.regime, **given))
+
+    def numeric(self, **params: Any):
+        """Vectorised numpy evaluators with parameters substituted (see :mod:`.numeric`)."""
+        from .numeric import NumericSwimmer
+
+        return NumericSwimmer(self, self.parameter_values(**params))
+
+
+def _structure(regime: str, value: str) -> str:
+    """The symbolic structure a structural option selects (paper/potential_flow share one)."""
+    return "ideal_fluid" if regime == "high_re" and value in ("paper", "potential_flow") else value
+
+
+def derive(regime: str, **options: Any) -> SwimmerDerivation:
+    """Derive (or load from cache) the closed-form connection of a regime.
+
+    ``options`` are any parameters of the regime (see parameters.PARAMETERS); structural ones
+    select the derivation, numeric ones become the defaults of :meth:`SwimmerDerivation.numeric`.
+    """
+    params = resolve(regime, **options)
+    variant = {name: params[name] for name in STRUCTURAL[regime]}
+    structure = {name: _structure(regime, v) for name, v in variant.items()}
+    inputs = {"regime": regime, **structure}
+    name = "-".join([regime, *structure.values()])
+    cached = cache.load(name, inputs)
+    if cached is None:
+        jac = three_link_chain()
+        ten = link_tensors(regime, {**variant})
+        form = connection_and_metric(assemble(jac, ten), ALPHA, list(SYMBOLS[regime].values()))
+        cached = (tuple(jac), tuple(ten), form)
+        cache.store(name, inputs, cached)
+    jac, ten, form = cached
+    numeric_defaults = {k: v for k, v in options.items() if k not in STRUCTURAL[regime]}
+    return SwimmerDerivation(regime, variant, jac, ten, form, numeric_defaults)
+
+
+def entry_index(text: str) -> tuple[int, int]:
+    """Parse 'ROW,COL' (0-based numbers or names: x|y|theta, alpha1|alpha2)."""
+    parts = [p.strip() for p in text.split(",")]
+    if len(parts) != 2:
+        raise ParameterError(f"entry {text!r} must be ROW,COL (e.g. 2,0 or theta,alpha1)")
+
+    def pick(p: str, names: Sequence[str], what: str) -> int:
+        if p in names:
+            return names.index(p)
+        if p.isdigit() and int(p) < len(names):
+            return int(p)
+        raise ParameterError(
+            f"entry {what} {p!r} must be 0..{len(names) - 1} or one of {', '.join(names)}"
+        )
+
+    return pick(parts[0], ROWS, "row"), pick(parts[1], COLUMNS, "column")
+
+
+__all__ = ["ALPHA", "COLUMNS", "PARAMETERS", "ROWS", "SwimmerDerivation", "derive", "entry_index"]

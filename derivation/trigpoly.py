@@ -1,0 +1,106 @@
+"""Exact simplification of rational functions in sin/cos of the joint angles.
+
+Expressions are mapped to polynomials (sympy ``Poly``, rational coefficients) in
+s_j = sin α_j, c_j = cos α_j and the model's parameters, reduced modulo s_j² + c_j² = 1
+(every s_j² is eliminated, so the normal form is unique), and a quotient N/D is cancelled
+by the polynomial gcd of all its entries. Nothing is approximated.
+"""
+
+from collections import defaultdict
+from collections.abc import Sequence
+from math import comb
+
+import sympy as sp
+
+
+class TrigRing:
+    """Polynomials in sin/cos of ``angles`` with coefficients polynomial in ``params``."""
+
+    def __init__(self, angles: Sequence[sp.Symbol], params: Sequence[sp.Symbol]):
+        self.angles = tuple(angles)
+        self.sines = tuple(sp.Symbol(f"_sin_{a.name}") for a in self.angles)
+        self.cosines = tuple(sp.Symbol(f"_cos_{a.name}") for a in self.angles)
+        self.gens = (*self.sines, *self.cosines, *params, sp.pi)
+        n = len(self.angles)
+        self._pairs = [(j, n + j) for j in range(n)]  # (sine index, cosine index) in gens
+        self._to_poly = {}
+        self._to_trig = {}
+        for a, s, c in zip(self.angles, self.sines, self.cosines, strict=True):
+            self._to_poly[sp.sin(a)] = s
+            self._to_poly[sp.cos(a)] = c
+            self._to_trig[s] = sp.sin(a)
+            self._to_trig[c] = sp.cos(a)
+
+    def poly(self, expr: sp.Expr) -> sp.Poly:
+        """Reduced polynomial of a trigonometric expression (sums of angles allowed)."""
+        e = sp.expand_trig(sp.sympify(expr)).xreplace(self._to_poly)
+        if e.atoms(sp.sin, sp.cos):
+            raise ValueError(
+                f"not a polynomial in sin/cos of {self.angles}: {e.atoms(sp.sin, sp.cos)}"
+            )
+        return self.reduce(sp.Poly(e, *self.gens, domain="QQ"))
+
+    def reduce(self, p: sp.Poly) -> sp.Poly:
+        """Normal form modulo s² + c² = 1: s^(2q+r) → s^r (1 − c²)^q."""
+        out: dict[tuple, object] = defaultdict(lambda: sp.QQ.zero)
+        for monom, coeff in p.terms():
+            expansions = [(list(monom), coeff)]
+            for i_s, i_c in self._pairs:
+                q, r = divmod(monom[i_s], 2)
+                if q == 0:
+                    continue
+                new = []
+                for m, cf in expansions:
+                    for t in range(q + 1):  # (1 − c²)^q = Σ C(q,t) (−1)^t c^(2t)
+                        m2 = list(m)
+                        m2[i_s] = r
+                        m2[i_c] = m[i_c] + 2 * t
+                        new.append((m2, cf * comb(q, t) * (-1) ** t))
+                expansions = new
+            for m, cf in expansions:
+                out[tuple(m)] += cf
+        terms = {m: c for m, c in out.items() if c}
+        return sp.Poly.from_dict(terms or {(0,) * len(self.gens): 0}, *self.gens, domain="QQ")
+
+    def d_dangle(self, p: sp.Poly, j: int) -> sp.Poly:
+        """Exact ∂p/∂α_j = c_j ∂p/∂s_j − s_j ∂p/∂c_j, reduced."""
+        s, c = self.sines[j], self.cosines[j]
+        gens = self.gens
+        return self.reduce(
+            p.diff(s) * sp.Poly(c, *gens, domain="QQ") - p.diff(c) * sp.Poly(s, *gens, domain="QQ")
+        )
+
+    def expr(self, p: sp.Poly) -> sp.Expr:
+        """Back to sin/cos of the angles, collected by trigonometric monomial.
+
+        Σ_m P_m(params) · sin^i cos^j …: the form CSE and numeric substitution work best on.
+        """
+        n_trig = 2 * len(self.angles)
+        trig = [self._to_trig[g] for g in self.gens[:n_trig]]
+        params = self.gens[n_trig:]
+        groups: dict[tuple, list] = defaultdict(list)
+        for monom, coeff in p.terms():
+            powers = [g**k for g, k in zip(params, monom[n_trig:], strict=True) if k]
+            term = sp.Mul(p.domain.to_sympy(coeff), *powers)
+            groups[monom[:n_trig]].append(term)
+        return sp.Add(
+            *[
+                sp.Add(*terms) * sp.Mul(*[g**k for g, k in zip(trig, m, strict=True) if k])
+                for m, terms in groups.items()
+            ]
+        )
+
+
+def cancel_common_factor(numerators: Sequence[sp.Poly], denominator: sp.Poly):
+    """Divide all numerators and the denominator by their common gcd; make D's LC positive."""
+    g = denominator
+    for n in numerators:
+        if not n.is_zero:
+            g = g.gcd(n)
+            if g.is_ground:
+                break
+    if not g.is_ground:
+        numerators = [n.exquo(g) for n in numerators]
+        denominator = denominator.exquo(g)
+    lc = denominator.LC()
+    return [n.quo_ground(lc) for n in numerators], denominator.quo_ground(lc)
