@@ -5,12 +5,14 @@ import sys
 
 from swimgeom.derivation import ParameterError
 from swimgeom.derivation import cli as derivation_cli
+from swimgeom.model import cli as model_cli
 
 
 def parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="swimgeom", description=__doc__)
     sub = p.add_subparsers(dest="command", required=True)
     derivation_cli.add_commands(sub)
+    model_cli.add_commands(sub)
     return p
 
 
@@ -18,7 +20,7 @@ def main(argv: list[str] | None = None) -> int:
     args = parser().parse_args(argv)
     try:
         return args.func(args)
-    except (ParameterError, ValueError) as exc:
+    except (ParameterError, ValueError, OSError, RuntimeError) as exc:
         print(f"swimgeom {args.command}: error: {exc}", file=sys.stderr)
         return 2
 

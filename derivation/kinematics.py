@@ -70,6 +70,15 @@ def link_poses(half_lengths: Sequence, joint_angles: Sequence, base: int) -> lis
     return [sp.simplify(p) for p in poses]
 
 
+def link_angles(joint_angles: Sequence, base: int) -> list:
+    """Orientation of each link relative to the base link (unwrapped sums of joint angles)."""
+    n_links = len(joint_angles) + 1
+    return [
+        sum(joint_angles[base:i], sp.S.Zero) if i >= base else -sum(joint_angles[i:base], sp.S.Zero)
+        for i in range(n_links)
+    ]
+
+
 def link_jacobian(pose: sp.Matrix, shape: Sequence[sp.Symbol]) -> sp.Matrix:
     """J with ξ_link = J [ξ; ṙ] for a link whose pose in the body frame is ``pose(r)``.
 

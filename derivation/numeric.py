@@ -54,6 +54,8 @@ class NumericSwimmer:
             )
         self._n = len(pieces) // 3
         self._f = sp.lambdify(derivation.shape, pieces, modules="numpy", cse=True)
+        poses = [e.xreplace(values) for p in derivation.link_poses for e in p]
+        self._poses = sp.lambdify(derivation.shape, poses, modules="numpy")
 
     def _pieces(self, alpha1, alpha2) -> np.ndarray:
         a1, a2 = _as_shapes(alpha1, alpha2)
@@ -83,6 +85,12 @@ class NumericSwimmer:
             da.append((q[..., 1:7].reshape(*lead, 3, 2) - a * dd) / d)
             dm.append((q[..., 7:11].reshape(*lead, 2, 2) - m * dd) / d)
         return Geometry(a, np.stack(da, axis=-3), m, np.stack(dm, axis=-3))
+
+    def link_poses(self, alpha1, alpha2) -> np.ndarray:
+        """(x, y, θ) of each link centre in the middle-link frame, shape (..., 3 links, 3)."""
+        a1, a2 = _as_shapes(alpha1, alpha2)
+        v = [np.broadcast_to(e, a1.shape) for e in self._poses(a1, a2)]
+        return np.stack(v, axis=-1).reshape(*a1.shape, 3, 3)
 
     def body_velocity(self, alpha1, alpha2, alpha1_dot, alpha2_dot) -> np.ndarray:
         """ξ = −A(r) ṙ, shape (..., 3): (ξx, ξy, ξθ) in the middle-link frame."""

@@ -22,10 +22,16 @@ ROWS = ("x", "y", "theta")
 COLUMNS = ("alpha1", "alpha2")
 
 
-def three_link_chain() -> list[sp.Matrix]:
-    """Body-velocity Jacobians of three equal links of half-length L, base = middle link."""
+def three_link_chain() -> tuple[list[sp.Matrix], list[sp.Matrix]]:
+    """Link poses (x, y, θ in the middle-link frame) and body-velocity Jacobians of three
+    equal links of half-length L."""
     L = SYMBOLS["low_re"]["L"]
-    return kinematics.chain_jacobians([L, L, L], list(ALPHA), base=1)
+    poses = kinematics.link_poses([L, L, L], list(ALPHA), base=1)
+    angles = kinematics.link_angles(list(ALPHA), base=1)
+    xyt = [sp.Matrix([p[0, 2], p[1, 2], a]) for p, a in zip(poses, angles, strict=True)]
+    return [x.applyfunc(sp.simplify) for x in xyt], [
+        kinematics.link_jacobian(p, ALPHA) for p in poses
+    ]
 
 
 def link_tensors(regime: str, variant: dict[str, str]) -> list[sp.Matrix]:
@@ -49,6 +55,7 @@ class SwimmerDerivation:
 
     regime: str
     variant: dict[str, str]
+    link_poses: tuple[sp.Matrix, ...]  # (x, y, θ) of each link centre in the middle-link frame
     link_jacobians: tuple[sp.Matrix, ...]
     link_tensors: tuple[sp.Matrix, ...]
     closed_form: ClosedForm
@@ -120,14 +127,14 @@ def derive(regime: str, **options: Any) -> SwimmerDerivation:
     name = "-".join([regime, *structure.values()])
     cached = cache.load(name, inputs)
     if cached is None:
-        jac = three_link_chain()
-        ten = link_tensors(regime, {**variant})
+        poses, jac = three_link_chain()
+        ten = link_tensors(regime, variant)
         form = connection_and_metric(assemble(jac, ten), ALPHA, list(SYMBOLS[regime].values()))
-        cached = (tuple(jac), tuple(ten), form)
+        cached = (tuple(poses), tuple(jac), tuple(ten), form)
         cache.store(name, inputs, cached)
-    jac, ten, form = cached
+    poses, jac, ten, form = cached
     numeric_defaults = {k: v for k, v in options.items() if k not in STRUCTURAL[regime]}
-    return SwimmerDerivation(regime, variant, jac, ten, form, numeric_defaults)
+    return SwimmerDerivation(regime, variant, poses, jac, ten, form, numeric_defaults)
 
 
 def entry_index(text: str) -> tuple[int, int]:

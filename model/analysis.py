@@ -1,0 +1,215 @@
+"""Pipeline steps of the model stage: each reads its inputs and writes one results file.
+
+File formats (stable names; displacements in body lengths, angles in radians):
+* ``optimized_coordinates.npz``: alpha (grid axis), beta_x, beta_y, beta_theta ([i2, i1]),
+  regime, parameters (JSON), and the comparison with centre of mass / mean link orientation.
+* ``fields.npz``: alpha, fields_*, curl_*, total_* for * in (original, optimized); fields
+  have shape (n, n, 3, 2) [i2, i1, row x|y|θ, component α1|α2], heights (n, n, 3).
+* ``purcell_sweep.csv``: amplitude,dx,dy,dtheta,bvi_x_original,bvi_x_optimized,
+  cbvi_x_original,cbvi_x_optimized, and a JSON summary.
+"""
+
+import csv
+import json
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+from swimgeom.derivation import derive
+from swimgeom.derivation.parameters import resolve
+
+from . import estimates, gait, strokes
+from .coordinates import OptimizedCoordinates, optimize
+from .fields import Grid, original
+
+SWEEP_COLUMNS = (
+    "amplitude",
+    "dx",
+    "dy",
+    "dtheta",
+    "bvi_x_original",
+    "bvi_x_optimized",
+    "cbvi_x_original",
+    "cbvi_x_optimized",
+)
+
+
+def progress(message: str) -> None:
+    print(f"[swimgeom] {message}", file=sys.stderr, flush=True)
+
+
+def swimmer_length(regime: str, params: dict) -> float:
+    return float(resolve(regime, **params)["length"])
+
+
+def numeric_model(regime: str, params: dict):
+    return derive(regime, **params).numeric()
+
+
+def _save_npz(path: Path, **arrays) -> None:
+    """Write atomically, so a killed run never leaves a truncated results file."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + ".tmp.npz")
+    np.savez_compressed(tmp, **arrays)
+    tmp.replace(path)
+
+
+def run_optimize(regime: str, params: dict, grid: Grid, out: Path) -> OptimizedCoordinates:
+    numeric = numeric_model(regime, params)
+    t0 = time.perf_counter()
+    oc = optimize(numeric, grid)
+    progress(
+        f"{regime}: optimized coordinates on {grid.points}×{grid.points} in {time.perf_counter() - t0:.2f} s"
+    )
+    a1, a2 = grid.mesh()
+    poses = numeric.link_poses(a1, a2)
+    com = poses[..., :2].mean(axis=-2)
+    mean_angle = poses[..., 2].mean(axis=-1)
+    length = swimmer_length(regime, params)
+    check = {
+        "rms_beta_xy_minus_centre_of_mass": float(
+            np.sqrt(np.mean((oc.beta_x - com[..., 0]) ** 2 + (oc.beta_y - com[..., 1]) ** 2))
+            / length
+        ),
+        "rms_centre_of_mass_offset": float(np.sqrt(np.mean(np.sum(com**2, axis=-1))) / length),
+        "rms_beta_theta_minus_mean_orientation": float(
+            np.sqrt(np.mean((oc.beta_theta - mean_angle) ** 2))
+        ),
+        "rms_mean_orientation": float(np.sqrt(np.mean(mean_angle**2))),
+    }
+    _save_npz(
+        out,
+        alpha=grid.axis,
+        beta_x=oc.beta_x,
+        beta_y=oc.beta_y,
+        beta_theta=oc.beta_theta,
+        centre_of_mass=com,
+        mean_orientation=mean_angle,
+        regime=regime,
+        parameters=json.dumps(params, sort_keys=True),
+        check=json.dumps(check, sort_keys=True),
+    )
+    progress(f"{regime}: wrote {out}  ({', '.join(f'{k}={v:.3g}' for k, v in check.items())})")
+    return oc
+
+
+def load_coordinates(path: Path, regime: str, params: dict) -> OptimizedCoordinates:
+    """Read optimized coordinates, refusing a file made for another regime or parameters."""
+    with np.load(path) as f:
+        if str(f["regime"]) != regime or json.loads(str(f["parameters"])) != params:
+            raise ValueError(
+                f"{path} was made for {f['regime']} with {f['parameters']}, not {regime} with "
+                f"{json.dumps(params, sort_keys=True)}: rerun the optimize step"
+            )
+        axis = f["alpha"]
+        grid = Grid(len(axis), float(axis[-1]))
+        return OptimizedCoordinates(grid, f["beta_x"], f["beta_y"], f["beta_theta"])
+
+
+def run_fields(
+    regime: str, params: dict, coords: OptimizedCoordinates, points: int, out: Path
+) -> None:
+    numeric = numeric_model(regime, params)
+    grid = Grid(points, coords.grid.half_width)
+    a1, a2 = grid.mesh()
+    orig = original(numeric, a1, a2)
+    opt = coords.height_functions(numeric, a1, a2)
+    _save_npz(
+        out,
+        alpha=grid.axis,
+        fields_original=orig.fields,
+        curl_original=orig.curl,
+        total_original=orig.total,
+        fields_optimized=opt.fields,
+        curl_optimized=opt.curl,
+        total_optimized=opt.total,
+        regime=regime,
+        parameters=json.dumps(params, sort_keys=True),
+    )
+    progress(f"{regime}: wrote {out} ({points}×{points}, ±{grid.half_width:.4g} rad)")
+
+
+def purcell_row(
+    numeric, coords: OptimizedCoordinates, amplitude: float, tol: float, length: float
+) -> dict:
+    """One row of the sweep (see module docstring); lengths divided by the swimmer length."""
+    stroke = strokes.purcell_square(amplitude)
+    true = gait.integrate(gait.original_frame(numeric), stroke, tol=tol * length)
+    opt = gait.integrate(coords.body_velocity(numeric), stroke, tol=tol * length)
+    c_orig = estimates.area_integral(lambda a, b: original(numeric, a, b).total, stroke)
+    c_opt = estimates.area_integral(
+        lambda a, b: coords.height_functions(numeric, a, b).total, stroke
+    )
+    return {
+        "amplitude": amplitude,
+        "dx": true.displacement[0] / length,
+        "dy": true.displacement[1] / length,
+        "dtheta": true.displacement[2],
+        "bvi_x_original": true.bvi[0] / length,
+        "bvi_x_optimized": opt.bvi[0] / length,
+        "cbvi_x_original": c_orig[0] / length,
+        "cbvi_x_optimized": c_opt[0] / length,
+    }
+
+
+def summarize(rows: list[dict], accuracy_limit: float = 1.0) -> dict:
+    """Peak forward amplitude, first sign reversal, and BVI errors for amplitudes ≤ limit."""
+    a = np.array([r["amplitude"] for r in rows])
+    dx = np.array([r["dx"] for r in rows])
+    peak = int(np.argmax(dx))
+    reversal = None
+    for i in range(peak, len(rows) - 1):
+        if dx[i] > 0 >= dx[i + 1]:
+            reversal = float(a[i] - dx[i] * (a[i + 1] - a[i]) / (dx[i + 1] - dx[i]))
+            break
+    small = (a > 0) & (a <= accuracy_limit + 1e-12)
+
+    def max_rel(col: str):
+        if not np.any(small):
+            return None
+        est = np.array([r[col] for r in rows])[small]
+        return float(np.max(np.abs(est - dx[small]) / np.abs(dx[small])))
+
+    return {
+        "peak_amplitude": float(a[peak]),
+        "peak_dx": float(dx[peak]),
+        "sign_reversal_amplitude": reversal,
+        "accuracy_amplitude_limit": accuracy_limit,
+        "max_rel_error_bvi_optimized": max_rel("bvi_x_optimized"),
+        "max_rel_error_bvi_original": max_rel("bvi_x_original"),
+        "max_rel_error_cbvi_original": max_rel("cbvi_x_original"),
+        "max_rel_error_cbvi_optimized": max_rel("cbvi_x_optimized"),
+    }
+
+
+def run_sweep(
+    regime: str,
+    params: dict,
+    coords: OptimizedCoordinates,
+    amplitudes,
+    tol: float,
+    out: Path,
+    summary_out: Path,
+) -> list[dict]:
+    numeric = numeric_model(regime, params)
+    length = swimmer_length(regime, params)
+    rows = []
+    t0 = time.perf_counter()
+    for i, a in enumerate(amplitudes, 1):
+        rows.append(purcell_row(numeric, coords, float(a), tol, length))
+        progress(f"{regime}: Purcell a={a:.4g} ({i}/{len(amplitudes)}) dx={rows[-1]['dx']:+.6f}")
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = out.with_name(out.name + ".tmp")
+    with tmp.open("w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=SWEEP_COLUMNS, lineterminator="\n")
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: repr(float(v)) for k, v in r.items()})
+    tmp.replace(out)
+    summary = {"regime": regime, "parameters": params, **summarize(rows)}
+    summary_out.write_text(json.dumps(summary, indent=2, sort_keys=True) + "\n")
+    progress(
+        f"{regime}: sweep of {len(rows)} amplitudes in {time.perf_counter() - t0:.2f} s → {out}"
+    )
+    return rows
