@@ -23,7 +23,3 @@ def main(argv: list[str] | None = None) -> int:
     except (ParameterError, ValueError, OSError, RuntimeError) as exc:
         print(f"swimgeom {args.command}: error: {exc}", file=sys.stderr)
         return 2
-
-
-if __name__ == "__main__":
-    sys.exit(main())

@@ -8,7 +8,7 @@ from pathlib import Path
 import sympy as sp
 
 from .codegen import c_prefix, generate_c
-from .parameters import DETERMINES, PARAMETERS, REGIMES, STRUCTURAL, ParameterError
+from .parameters import DETERMINES, PARAMETERS, REGIMES, STRUCTURAL, ParameterError, resolve
 from .swimmer import COLUMNS, ROWS, derive, entry_index
 
 FORMATS = {
@@ -42,6 +42,7 @@ def _angle(text: str) -> float:
 
 def inspect(args: argparse.Namespace) -> int:
     params = parse_params(args.param)
+    resolve(args.regime, **params)  # every name and value checked before any work
     d = derive(
         args.regime, **{k: v for k, v in params.items() if k in STRUCTURAL.get(args.regime, ())}
     )

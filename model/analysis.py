@@ -59,9 +59,8 @@ def run_optimize(regime: str, params: dict, grid: Grid, out: Path) -> OptimizedC
     numeric = numeric_model(regime, params)
     t0 = time.perf_counter()
     oc = optimize(numeric, grid)
-    progress(
-        f"{regime}: optimized coordinates on {grid.points}×{grid.points} in {time.perf_counter() - t0:.2f} s"
-    )
+    elapsed = time.perf_counter() - t0
+    progress(f"{regime}: optimized coordinates on {grid.points}² nodes in {elapsed:.2f} s")
     a1, a2 = grid.mesh()
     poses = numeric.link_poses(a1, a2)
     com = poses[..., :2].mean(axis=-2)

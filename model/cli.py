@@ -57,7 +57,8 @@ def sweep_cmd(args) -> int:
     coords = analysis.load_coordinates(Path(args.coordinates), args.regime, params)
     if amps.max() > coords.grid.half_width:
         raise ParameterError(
-            f"Purcell amplitude {amps.max():g} lies outside the optimized-coordinate grid ±{coords.grid.half_width:g} rad"
+            f"Purcell amplitude {amps.max():g} lies outside the optimized-coordinate grid "
+            f"±{coords.grid.half_width:g} rad"
         )
     analysis.run_sweep(
         args.regime, params, coords, amps, args.tolerance, Path(args.out), Path(args.summary)

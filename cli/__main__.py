@@ -1,0 +1,5 @@
+import sys
+
+from swimgeom.cli import main
+
+sys.exit(main())

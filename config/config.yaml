@@ -1,0 +1,18 @@
+# swimgeom workflow configuration (validated against config/schema.yaml before any job runs)
+regimes:
+  low_re:
+    length: 1
+    drag_ratio: 2
+    drag_coefficient: 1
+  high_re:
+    length: 1
+    aspect_ratio: 10
+    fluid_density: 1
+    added_mass: paper
+grid:
+  half_width: 3.141592653589793 # shape-space range ±half_width rad
+  optimization_points: 31 # nodes per axis for the coordinate optimization
+  evaluation_points: 61 # nodes per axis for plotted fields and height functions
+purcell:
+  amplitudes: "0:2.25:0.125" # START:STOP:STEP (inclusive), rad
+  tolerance: 1.0e-10 # gait integration tolerance, body lengths

@@ -1,0 +1,42 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: swimgeom workflow configuration
+type: object
+additionalProperties: false
+required: [regimes, grid, purcell]
+properties:
+  regimes:
+    type: object
+    additionalProperties: false
+    required: [low_re, high_re]
+    properties:
+      low_re:
+        type: object
+        additionalProperties: false
+        properties:
+          length: {type: number, exclusiveMinimum: 0, description: total swimmer length}
+          drag_ratio: {type: number, exclusiveMinimum: 0, description: lateral/longitudinal drag}
+          drag_coefficient: {type: number, exclusiveMinimum: 0}
+      high_re:
+        type: object
+        additionalProperties: false
+        properties:
+          length: {type: number, exclusiveMinimum: 0}
+          aspect_ratio: {type: number, exclusiveMinimum: 1}
+          fluid_density: {type: number, exclusiveMinimum: 0}
+          body_density: {type: number, exclusiveMinimum: 0}
+          added_mass: {enum: [paper, potential_flow]}
+  grid:
+    type: object
+    additionalProperties: false
+    required: [half_width, optimization_points, evaluation_points]
+    properties:
+      half_width: {type: number, exclusiveMinimum: 0, maximum: 3.141592653589794}
+      optimization_points: {type: integer, minimum: 5, maximum: 401}
+      evaluation_points: {type: integer, minimum: 5, maximum: 401}
+  purcell:
+    type: object
+    additionalProperties: false
+    required: [amplitudes, tolerance]
+    properties:
+      amplitudes: {type: string, pattern: "^[0-9.]+:[0-9.]+:[0-9.]+$|^[0-9.]+(,[0-9.]+)*$"}
+      tolerance: {type: number, exclusiveMinimum: 0, maximum: 1.0e-4}

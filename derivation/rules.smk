@@ -1,0 +1,10 @@
+rule codegen:
+    output:
+        header="results/codegen/swimgeom_{regime}.h",
+        source="results/codegen/swimgeom_{regime}.c",
+    log:
+        "logs/derivation/codegen_{regime}.log",
+    benchmark:
+        "logs/benchmarks/derivation/codegen_{regime}.tsv"
+    shell:
+        "swimgeom codegen --regime {wildcards.regime} --out results/codegen > {log} 2>&1"

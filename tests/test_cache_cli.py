@@ -1,0 +1,112 @@
+"""Cache behaviour and the `swimgeom inspect` / `codegen` command line."""
+
+import json
+import os
+import subprocess
+import sys
+import time
+
+import pytest
+from swimgeom.cli import main
+from swimgeom.derivation import cache, derive
+
+
+def test_cache_hit_is_fast_and_keyed(derivation_cache):
+    derive("low_re")
+    t = time.perf_counter()
+    derive("low_re")
+    assert time.perf_counter() - t < 2.0  # generous: the benchmark reports the real figure
+    files = list(derivation_cache.glob("low_re-rft-*.pickle"))
+    assert len(files) == 1
+    assert cache.key({"regime": "low_re", "drag_model": "rft"}) != cache.key(
+        {"regime": "low_re", "drag_model": "kinematic_snake"}
+    )
+
+
+def test_corrupt_cache_is_recomputed(derivation_cache, capsys):
+    d = derive("low_re")
+    (path,) = derivation_cache.glob("low_re-rft-*.pickle")
+    path.write_bytes(b"garbage")
+    again = derive("low_re")
+    assert again.local_connection == d.local_connection
+    assert "ignoring unreadable derivation cache" in capsys.readouterr().err
+
+
+def test_inspect_at_json(capsys):
+    assert main(["inspect", "low_re", "--at", "0", "0"]) == 0
+    a = json.loads(capsys.readouterr().out)["A"]
+    assert a[1] == pytest.approx([1 / 18, 1 / 18]) and a[2] == pytest.approx([-7 / 27, 7 / 27])
+    assert (
+        main(["inspect", "high_re", "--at", "0.3", "0.2", "--param", "added_mass=potential_flow"])
+        == 0
+    )
+    b = json.loads(capsys.readouterr().out)["A"]
+    assert main(["inspect", "high_re", "--at", "0.3", "0.2"]) == 0
+    c = json.loads(capsys.readouterr().out)["A"]
+    assert b[2][0] != pytest.approx(c[2][0])
+
+
+@pytest.mark.parametrize("fmt", ["pretty", "latex", "srepr", "c", "python"])
+def test_inspect_formats(capsys, fmt):
+    assert (
+        main(
+            [
+                "inspect",
+                "low_re",
+                "--entry",
+                "theta,alpha1",
+                "--format",
+                fmt,
+                "--param",
+                "drag_ratio=3",
+            ]
+        )
+        == 0
+    )
+    out = capsys.readouterr().out
+    assert out.strip() and "alpha" in out.replace("α", "alpha")
+
+
+@pytest.mark.parametrize(
+    "argv,message",
+    [
+        (["inspect", "mid_re"], "unknown regime 'mid_re'"),
+        (["inspect", "low_re", "--param", "drag_ratio=abc", "--at", "0", "0"], "drag_ratio"),
+        (["inspect", "low_re", "--param", "nonsense"], "NAME=VALUE"),
+        (["inspect", "low_re", "--entry", "3,0"], "entry row"),
+        (["inspect", "low_re", "--entry", "x"], "ROW,COL"),
+        (["inspect", "high_re", "--param", "colour=red"], "unknown high_re parameter 'colour'"),
+    ],
+)
+def test_inspect_errors_are_one_line(capsys, argv, message):
+    assert main(argv) == 2
+    err = capsys.readouterr().err.strip()
+    assert message in err and "\n" not in err
+
+
+def test_codegen_is_deterministic(tmp_path, derivation_cache):
+    outs = []
+    for seed in ("1", "2"):
+        out = tmp_path / seed
+        env = {
+            **os.environ,
+            "PYTHONHASHSEED": seed,
+            "SWIMGEOM_CACHE": str(tmp_path / f"cache{seed}"),
+        }
+        subprocess.run(
+            [
+                sys.executable,
+                "-m",
+                "swimgeom.cli",
+                "codegen",
+                "--out",
+                str(out),
+                "--regime",
+                "low_re",
+            ],
+            check=True,
+            env=env,
+            capture_output=True,
+        )
+        outs.append({p.name: p.read_bytes() for p in out.iterdir()})
+    assert outs[0] == outs[1] and len(outs[0]) == 2

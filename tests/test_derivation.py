@@ -1,0 +1,154 @@
+"""Derivation: exact values, an independent numeric assembly, symmetries, limits."""
+
+import numpy as np
+import pytest
+import sympy as sp
+from swimgeom.derivation import ParameterError, derive
+
+RNG = np.random.default_rng(7)
+SHAPES = RNG.uniform(-3, 3, size=(6, 2))
+
+
+def test_low_re_origin_exact():
+    d = derive("low_re")
+    a1, a2 = d.shape
+    at0 = d.local_connection.xreplace(d.parameter_values()).subs({a1: 0, a2: 0})
+    assert sp.simplify(
+        at0
+        - sp.Matrix([[0, 0], [sp.Rational(1, 18)] * 2, [sp.Rational(-7, 27), sp.Rational(7, 27)]])
+    ) == sp.zeros(3, 2)
+    # the θ row at the straight shape does not depend on the drag ratio
+    theta = (
+        d.local_connection[2, :].xreplace({d.symbols["L"]: sp.Rational(1, 6)}).subs({a1: 0, a2: 0})
+    )
+    assert sp.simplify(theta - sp.Matrix([[sp.Rational(-7, 27), sp.Rational(7, 27)]])) == sp.zeros(
+        1, 2
+    )
+
+
+def independent_connection(
+    regime, a1, a2, length=1.0, r=2.0, k=2.0, aspect=10.0, rho=1.0, kappa=1.0
+):
+    """Numeric A from link geometry written out by hand (paper eqs. 6–8 with L ξθ), numpy solve."""
+    L = length / 6
+    c1, s1, c2, s2 = np.cos(a1), np.sin(a1), np.cos(a2), np.sin(a2)
+    j1 = np.array([[c1, -s1, L * s1, 0, 0], [s1, c1, -(1 + c1) * L, L, 0], [0, 0, 1, -1, 0]])
+    j2 = np.hstack([np.eye(3), np.zeros((3, 2))])
+    j3 = np.array([[c2, s2, L * s2, 0, 0], [-s2, c2, (1 + c2) * L, 0, L], [0, 0, 1, 0, 1]])
+    if regime == "low_re":
+        t = np.diag([k * L, r * k * L, r * k * L**3 / 3])
+    else:
+        a, b = L, L / aspect
+        m = rho * np.pi * a * b
+        t = np.diag(
+            [
+                m + rho * np.pi * b**2,
+                m + rho * np.pi * a**2,
+                m * (a * a + b * b) / 4 + kappa * rho * (a * a - b * b) ** 2,
+            ]
+        )
+    omega = sum(j.T @ t @ j for j in (j1, j2, j3))
+    return np.linalg.solve(omega[:3, :3], omega[:3, 3:])
+
+
+@pytest.mark.parametrize(
+    "name,regime,kw",
+    [
+        ("low_re", "low_re", {}),
+        ("high_re", "high_re", {}),
+        ("high_re_pf", "high_re", {"kappa": np.pi / 8}),
+    ],
+)
+def test_symbolic_matches_independent_numeric(models, name, regime, kw):
+    for a1, a2 in SHAPES:
+        np.testing.assert_allclose(
+            models[name].connection(a1, a2),
+            independent_connection(regime, a1, a2, **kw),
+            atol=1e-12,
+        )
+
+
+def test_parameters_substitute(derivation_cache):
+    n = derive("low_re").numeric(drag_ratio=3, length=2)
+    np.testing.assert_allclose(
+        n.connection(0.4, -1.1),
+        independent_connection("low_re", 0.4, -1.1, length=2, r=3),
+        atol=1e-12,
+    )
+
+
+@pytest.mark.parametrize("name", ["low_re", "high_re"])
+def test_symmetries(models, name):
+    n = models[name]
+    for (a1, a2), rdot in zip(SHAPES, RNG.normal(size=(6, 2)), strict=True):
+        xi = n.body_velocity(a1, a2, *rdot)
+        flipped = n.body_velocity(-a1, -a2, *(-rdot))
+        np.testing.assert_allclose(flipped, xi * [1, -1, -1], atol=1e-13)
+        swapped = n.body_velocity(a2, a1, rdot[1], rdot[0])
+        np.testing.assert_allclose(swapped, xi * [-1, 1, -1], atol=1e-13)
+
+
+def test_derivatives_match_finite_differences(models):
+    g = models["high_re"].geometry(0.7, -0.4)
+    h = 1e-6
+    for j, (da1, da2) in enumerate([(h, 0), (0, h)]):
+        fd = (
+            models["high_re"].connection(0.7 + da1, -0.4 + da2)
+            - models["high_re"].connection(0.7 - da1, -0.4 - da2)
+        ) / (2 * h)
+        np.testing.assert_allclose(g.dA[j], fd, atol=1e-8)
+        fdm = (
+            models["high_re"].metric(0.7 + da1, -0.4 + da2)
+            - models["high_re"].metric(0.7 - da1, -0.4 - da2)
+        ) / (2 * h)
+        np.testing.assert_allclose(g.dM[j], fdm, atol=1e-7)
+
+
+def test_metric_is_schur_complement_and_positive(models):
+    n = models["low_re"]
+    m = n.metric(0.3, 1.2)
+    L = 1 / 6
+    a = independent_connection("low_re", 0.3, 1.2)
+    p = np.vstack([-a, np.eye(2)])
+    # P^T Ω P by the independent assembly, via the power of a unit shape velocity
+    c1, s1, c2, s2 = np.cos(0.3), np.sin(0.3), np.cos(1.2), np.sin(1.2)
+    j1 = np.array([[c1, -s1, L * s1, 0, 0], [s1, c1, -(1 + c1) * L, L, 0], [0, 0, 1, -1, 0]])
+    j2 = np.hstack([np.eye(3), np.zeros((3, 2))])
+    j3 = np.array([[c2, s2, L * s2, 0, 0], [-s2, c2, (1 + c2) * L, 0, L], [0, 0, 1, 0, 1]])
+    t = np.diag([2 * L, 4 * L, 4 * L**3 / 3])
+    omega = sum(j.T @ t @ j for j in (j1, j2, j3))
+    np.testing.assert_allclose(m, p.T @ omega @ p, atol=1e-13)
+    assert np.all(np.linalg.eigvalsh(m) > 0)
+
+
+def test_kinematic_snake_is_the_limit(derivation_cache):
+    snake = derive("low_re", drag_model="kinematic_snake").numeric()
+    for a1, a2 in [(0.9, -0.3), (-1.2, 0.5)]:
+        near = independent_connection(
+            "low_re", a1, a2, r=1e7
+        )  # (rotational drag r kL³/3 dominates)
+        # remove rotational drag as well: build it without the moment term
+        L = 1 / 6
+        c1, s1, c2, s2 = np.cos(a1), np.sin(a1), np.cos(a2), np.sin(a2)
+        j1 = np.array([[c1, -s1, L * s1, 0, 0], [s1, c1, -(1 + c1) * L, L, 0], [0, 0, 1, -1, 0]])
+        j2 = np.hstack([np.eye(3), np.zeros((3, 2))])
+        j3 = np.array([[c2, s2, L * s2, 0, 0], [-s2, c2, (1 + c2) * L, 0, L], [0, 0, 1, 0, 1]])
+        t = np.diag([1.0, 1e8, 0.0])
+        omega = sum(j.T @ t @ j for j in (j1, j2, j3))
+        near = np.linalg.solve(omega[:3, :3], omega[:3, 3:])
+        np.testing.assert_allclose(snake.connection(a1, a2), near, atol=1e-6)
+
+
+def test_bad_input_is_named():
+    with pytest.raises(ParameterError, match="unknown regime 'mid_re'"):
+        derive("mid_re")
+    with pytest.raises(ParameterError, match="drag_ratio"):
+        derive("low_re", drag_ratio=-2)
+    with pytest.raises(ParameterError, match="aspect_ratio"):
+        derive("high_re", aspect_ratio=1)
+    with pytest.raises(ParameterError, match="length"):
+        derive("high_re").numeric(length=float("nan"))
+    with pytest.raises(ParameterError, match="added_mass"):
+        derive("high_re", added_mass="huge")
+    with pytest.raises(ValueError, match="finite"):
+        derive("low_re").numeric().connection(np.nan, 0.0)

@@ -1,0 +1,223 @@
+"""Analysis: gait integration, Stokes, small-stroke limit, optimized coordinates, paper claims."""
+
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+from swimgeom.derivation import derive
+from swimgeom.model import analysis, estimates, gait, se2, strokes
+from swimgeom.model.coordinates import optimize, q1_operators
+from swimgeom.model.fields import Grid, original
+
+LOOPS = [
+    strokes.purcell_square(0.8),
+    strokes.ellipse((0.3, -0.2), (1.1, 0.4), 0.6),
+    strokes.circle((0.5, 0.5), 0.7, clockwise=False),
+    strokes.Fourier([0.1, 0.0], [[1.0, 0.2], [0.2, -0.1]], [[0.0, -0.9], [0.15, 0.1]]),
+    strokes.Sampled(
+        np.column_stack(
+            [
+                np.cos(np.linspace(0, 2 * np.pi, 40, endpoint=False)),
+                0.6 * np.sin(np.linspace(0, 2 * np.pi, 40, endpoint=False)),
+            ]
+        )
+    ),
+]
+
+
+@pytest.fixture(scope="module")
+def coords(models):
+    return {name: optimize(models[name], Grid(31)) for name in ("low_re", "high_re")}
+
+
+def reference_integration(numeric, stroke):
+    """An independent integrator: ẋ = R(θ) ξ with scipy's DOP853, per smooth piece."""
+    xi_of = gait.original_frame(numeric)
+
+    def rhs(t, y):
+        xi = xi_of(stroke.position(np.array([t])), stroke.velocity(np.array([t])))[0]
+        c, s = np.cos(y[2]), np.sin(y[2])
+        return [c * xi[0] - s * xi[1], s * xi[0] + c * xi[1], xi[2]]
+
+    y = np.zeros(3)
+    for a, b in zip(stroke.breaks[:-1], stroke.breaks[1:], strict=True):
+        # evaluate strictly inside the piece: polygons are smooth only between corners
+        sol = solve_ivp(
+            lambda t, z, a=a, b=b: rhs(np.clip(t, a + 1e-12, b - 1e-12), z),
+            (a, b),
+            y,
+            method="DOP853",
+            rtol=1e-13,
+            atol=1e-14,
+        )
+        y = sol.y[:, -1]
+    return y
+
+
+@pytest.mark.parametrize("name", ["low_re", "high_re"])
+def test_gait_matches_independent_integrator(models, name):
+    for stroke in LOOPS[:4]:
+        ours = gait.integrate(gait.original_frame(models[name]), stroke, tol=1e-11)
+        np.testing.assert_allclose(
+            ours.displacement, reference_integration(models[name], stroke), atol=1e-10
+        )
+
+
+def test_gait_converges_under_refinement(models):
+    xi = gait.original_frame(models["low_re"])
+    stroke = LOOPS[1]
+    exact = gait.integrate(xi, stroke, tol=1e-13).displacement
+    errors = [
+        np.max(
+            np.abs(
+                gait._magnus(
+                    lambda t: xi(stroke.position(t), stroke.velocity(t)), stroke.breaks, n
+                )[0]
+                - exact
+            )
+        )
+        for n in (8, 16, 32)
+    ]
+    assert errors[0] > errors[1] > errors[2]
+    assert errors[1] / errors[2] > 12  # fourth order: ×16 per halving
+
+
+def test_gait_rejects_bad_tolerance(models):
+    with pytest.raises(ValueError, match="tolerance"):
+        gait.integrate(gait.original_frame(models["low_re"]), LOOPS[0], tol=float("nan"))
+
+
+@pytest.mark.parametrize("name", ["low_re", "high_re"])
+def test_stokes(models, name):
+    n = models[name]
+    for stroke in LOOPS:
+        line = estimates.line_integral(lambda a, b: original(n, a, b).fields, stroke)
+        area = estimates.area_integral(lambda a, b: original(n, a, b).curl, stroke)
+        np.testing.assert_allclose(area, line, atol=1e-8)
+        # and the line integral is the BVI of the gait integrator
+        bvi = gait.integrate(gait.original_frame(n), stroke).bvi
+        np.testing.assert_allclose(bvi, line, atol=1e-9)
+
+
+@pytest.mark.parametrize("name", ["low_re", "high_re"])
+def test_small_strokes_follow_total_curvature(models, name):
+    n = models[name]
+    centre = np.array([0.4, -0.3])
+    da = original(n, *centre).total
+    ratios = []
+    for a in (0.4, 0.1, 0.0125):
+        sq = strokes.Polygon(
+            centre + a * np.array([[1, 1], [1, -1], [-1, -1], [-1, 1]])
+        )  # clockwise
+        d = gait.integrate(gait.original_frame(n), sq, tol=1e-14).displacement
+        ratios.append(d[0] / (-da[0] * (2 * a) ** 2))
+    # the deviation is O(a) (start-point conjugation, higher brackets): it shrinks towards 0
+    assert abs(ratios[-1] - 1) < 0.1 * abs(ratios[0] - 1) and abs(ratios[-1] - 1) < 1e-3
+
+
+@pytest.mark.parametrize("name", ["low_re", "high_re"])
+def test_symmetric_strokes_go_straight(models, name):
+    for a in (0.5, 1.5, 2.2):
+        d = gait.integrate(
+            gait.original_frame(models[name]), strokes.purcell_square(a)
+        ).displacement
+        assert abs(d[1]) < 1e-12 and abs(d[2]) < 1e-12
+
+
+def test_isotropic_drag_does_not_translate(derivation_cache):
+    """Becker et al. 2003: with r = 1 the centre of mass returns after any closed stroke."""
+    n = derive("low_re", drag_ratio=1).numeric()
+    for stroke in LOOPS:
+        com_world_shift(n, stroke)
+
+
+def test_floating_snake_can_only_rotate(derivation_cache):
+    """Paper §2.4: without added mass the centre of mass is fixed; only net rotation remains."""
+    n = derive("high_re", added_mass="none").numeric()
+    rotations = [com_world_shift(n, stroke) for stroke in LOOPS]
+    assert max(abs(r) for r in rotations) > 1e-3  # it does rotate
+
+
+def com_world_shift(n, stroke):
+    result = gait.integrate(gait.original_frame(n), stroke, tol=1e-12)
+    com = n.link_poses(*stroke.position(0.0))[:, :2].mean(axis=0)
+    moved = se2.compose(result.displacement, np.array([*com, 0.0]))[:2]
+    np.testing.assert_allclose(moved, com, atol=1e-10)
+    return result.displacement[2]
+
+
+@pytest.mark.parametrize("name", ["low_re", "high_re"])
+def test_optimized_theta_field(models, coords, name):
+    n, oc = models[name], coords[name]
+    a1, a2 = Grid(41, 3.0).mesh()
+    orig, opt = original(n, a1, a2), oc.height_functions(n, a1, a2)
+    np.testing.assert_allclose(
+        opt.curl[..., 2], orig.curl[..., 2], atol=1e-12
+    )  # θ height unchanged
+    # weak divergence and normal flux of the discrete optimized field vanish (Neumann problem)
+    ops = q1_operators(oc.grid)
+    f = original(n, ops.points[:, 0], ops.points[:, 1]).fields[:, 2]
+    bt = -oc.beta_theta.ravel()
+    new = f - np.stack([ops.d1 @ bt, ops.d2 @ bt], axis=-1)
+    weak_div = ops.d1.T @ (ops.weights * new[:, 0]) + ops.d2.T @ (ops.weights * new[:, 1])
+    before = ops.d1.T @ (ops.weights * f[:, 0]) + ops.d2.T @ (ops.weights * f[:, 1])
+    assert np.max(np.abs(weak_div)) < 1e-10 * np.max(np.abs(before)) + 1e-13
+    # pointwise, between nodes (spline): far smaller divergence than the original field
+    h = 1e-5
+
+    def div(fn):
+        return (
+            fn(a1 + h, a2)[..., 0]
+            - fn(a1 - h, a2)[..., 0]
+            + fn(a1, a2 + h)[..., 1]
+            - fn(a1, a2 - h)[..., 1]
+        ) / (2 * h)
+
+    d_new = div(lambda x, y: oc.height_functions(n, x, y).fields[..., 2, :])
+    d_old = div(lambda x, y: original(n, x, y).fields[..., 2, :])
+    assert np.sqrt(np.mean(d_new**2)) < 0.1 * np.sqrt(np.mean(d_old**2))
+    # re-zeroed at the origin shape
+    assert abs(oc.frame(0.0, 0.0)[0][2]) < 1e-12
+
+
+@pytest.mark.parametrize("name", ["low_re", "high_re"])
+def test_optimized_curl_matches_finite_differences(models, coords, name):
+    """curl' from gauge covariance (DA' = Ad_h⁻¹ DA) against differences of the optimized fields."""
+    n, oc = models[name], coords[name]
+    pts = np.random.default_rng(5).uniform(-2.5, 2.5, size=(8, 2))
+    h = 1e-5
+    f = lambda x, y: oc.height_functions(n, x, y).fields  # noqa: E731
+    a1, a2 = pts[:, 0], pts[:, 1]
+    fd = (
+        f(a1 + h, a2)[..., :, 1]
+        - f(a1 - h, a2)[..., :, 1]
+        - f(a1, a2 + h)[..., :, 0]
+        + f(a1, a2 - h)[..., :, 0]
+    ) / (2 * h)
+    np.testing.assert_allclose(oc.height_functions(n, a1, a2).curl, fd, atol=1e-5)
+
+
+def test_optimized_displacement_is_conjugate(models, coords):
+    n, oc = models["high_re"], coords["high_re"]
+    stroke = LOOPS[1]
+    d = gait.integrate(gait.original_frame(n), stroke, tol=1e-12).displacement
+    d_opt = gait.integrate(oc.body_velocity(n), stroke, tol=1e-12).displacement
+    h0 = oc.frame(*stroke.position(0.0))[0]
+    np.testing.assert_allclose(d_opt, se2.compose(se2.inverse(h0), se2.compose(d, h0)), atol=1e-10)
+
+
+def test_frame_outside_grid_is_refused(coords):
+    with pytest.raises(ValueError, match="outside the optimized-coordinate grid"):
+        coords["low_re"].frame(4.0, 0.0)
+
+
+def test_paper_claims_low_re(models, coords):
+    rows = [
+        analysis.purcell_row(models["low_re"], coords["low_re"], a, 1e-10, 1.0)
+        for a in np.arange(0.125, 2.26, 0.125)
+    ]
+    s = analysis.summarize(rows)
+    assert s["max_rel_error_bvi_optimized"] < 0.02  # paper §6.1: essentially exact to 1 rad
+    assert s["max_rel_error_bvi_original"] > 0.5  # the original-coordinate BVI is far off
+    assert 1.0 < s["peak_amplitude"] < 1.75
+    assert s["sign_reversal_amplitude"] is not None and 1.8 < s["sign_reversal_amplitude"] < 2.25
+    assert rows[-1]["dx"] < 0 < rows[0]["dx"]
