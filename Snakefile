@@ -1,7 +1,6 @@
 # swimgeom: derivation → generated C → optimized coordinates → fields → Purcell sweep
 from snakemake.utils import min_version, validate
 
-
 min_version("9.0")
 
 
@@ -19,8 +18,8 @@ include: "model/rules.smk"
 
 
 rule all:
+    default_target: True
     input:
         expand("results/codegen/swimgeom_{regime}.c", regime=REGIMES),
         expand("results/{regime}/fields.npz", regime=REGIMES),
         expand("results/{regime}/purcell_sweep.csv", regime=REGIMES),
-    default_target: True

@@ -11,6 +11,7 @@ Layouts (row-major): A[6] is 3×2 (rows x, y, θ; columns α1, α2), ξ = −A �
 
 import sympy as sp
 
+from . import cache
 from .parameters import SYMBOL_MEANING
 
 N_BASE = 11  # D, N_A (6), N_M (4)
@@ -41,7 +42,17 @@ def _c_function(name: str, signature: str, exprs: list[sp.Expr], params, shape) 
 
 
 def generate_c(derivation) -> tuple[str, str]:
-    """(header, source) of the C99 evaluators for one derivation."""
+    """(header, source) of the C99 evaluators for one derivation (cached like the derivation)."""
+    inputs = {**derivation.cache_inputs, "artefact": "c99"}
+    name = c_prefix(derivation) + "-c99"
+    cached = cache.load(name, inputs)
+    if cached is None:
+        cached = _generate_c(derivation)
+        cache.store(name, inputs, cached)
+    return cached
+
+
+def _generate_c(derivation) -> tuple[str, str]:
     prefix = c_prefix(derivation)
     params = list(derivation.free_parameters)
     guard = prefix.upper() + "_H"

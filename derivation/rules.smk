@@ -6,5 +6,7 @@ rule codegen:
         "logs/derivation/codegen_{regime}.log",
     benchmark:
         "logs/benchmarks/derivation/codegen_{regime}.tsv"
+    conda:
+        "../workflow/envs/swimgeom.yaml"
     shell:
         "swimgeom codegen --regime {wildcards.regime} --out results/codegen > {log} 2>&1"

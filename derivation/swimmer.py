@@ -64,6 +64,14 @@ class SwimmerDerivation:
     shape = ALPHA
 
     @property
+    def cache_inputs(self) -> dict[str, str]:
+        """What identifies this derivation in the disk cache (with the source fingerprint)."""
+        return {
+            "regime": self.regime,
+            **{k: _structure(self.regime, v) for k, v in self.variant.items()},
+        }
+
+    @property
     def symbols(self) -> dict[str, sp.Symbol]:
         """Parameter symbols of this regime, by name (see parameters.SYMBOL_MEANING)."""
         return dict(SYMBOLS[self.regime])

@@ -16,6 +16,7 @@ import time
 from pathlib import Path
 
 import numpy as np
+
 from swimgeom.derivation import derive
 from swimgeom.derivation.parameters import resolve
 

@@ -4,6 +4,7 @@ import argparse
 from pathlib import Path
 
 import numpy as np
+
 from swimgeom.derivation.cli import parse_params
 from swimgeom.derivation.parameters import REGIMES, ParameterError, check_regime, resolve
 

@@ -7,6 +7,7 @@ import sys
 import time
 
 import pytest
+
 from swimgeom.cli import main
 from swimgeom.derivation import cache, derive
 

@@ -7,6 +7,7 @@ import subprocess
 import numpy as np
 import pytest
 import sympy as sp
+
 from swimgeom.derivation import derive
 from swimgeom.derivation.codegen import c_prefix, generate_c
 

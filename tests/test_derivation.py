@@ -3,6 +3,7 @@
 import numpy as np
 import pytest
 import sympy as sp
+
 from swimgeom.derivation import ParameterError, derive
 
 RNG = np.random.default_rng(7)

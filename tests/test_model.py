@@ -3,6 +3,7 @@
 import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
+
 from swimgeom.derivation import derive
 from swimgeom.model import analysis, estimates, gait, se2, strokes
 from swimgeom.model.coordinates import optimize, q1_operators

@@ -1,4 +1,5 @@
 import numpy as np
+
 from swimgeom.model import se2
 
 RNG = np.random.default_rng(1)
