@@ -1,4 +1,5 @@
 # swimgeom: derivation → generated C → optimized coordinates → fields → Purcell sweep
+#           → figures → numbers → paper PDF → manifest
 from snakemake.utils import min_version, validate
 
 min_version("9.0")
@@ -9,17 +10,23 @@ configfile: "config/config.yaml"
 
 validate(config, "config/schema.yaml")
 
-REGIMES = ["low_re", "high_re"]
-
 
 include: "workflow/common.smk"
 include: "derivation/rules.smk"
 include: "model/rules.smk"
+include: "figures/rules.smk"
+include: "paper/rules.smk"
+
+
+onsuccess:
+    print(
+        "\nswimgeom: done. Paper: results/paper/paper.pdf; figures: results/figures/; "
+        "checksums: results/MANIFEST.sha256.\n"
+        "HTML report: uv run snakemake --report results/report.html\n"
+    )
 
 
 rule all:
     default_target: True
     input:
-        expand("results/codegen/swimgeom_{regime}.c", regime=REGIMES),
-        expand("results/{regime}/fields.npz", regime=REGIMES),
-        expand("results/{regime}/purcell_sweep.csv", regime=REGIMES),
+        "results/MANIFEST.sha256",

@@ -2,7 +2,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: swimgeom workflow configuration
 type: object
 additionalProperties: false
-required: [regimes, grid, purcell]
+required: [regimes, grid, purcell, figures]
 properties:
   regimes:
     type: object
@@ -40,3 +40,15 @@ properties:
     properties:
       amplitudes: {type: string, pattern: "^[0-9.]+:[0-9.]+:[0-9.]+$|^[0-9.]+(,[0-9.]+)*$"}
       tolerance: {type: number, exclusiveMinimum: 0, maximum: 1.0e-4}
+  figures:
+    type: object
+    additionalProperties: false
+    required: [shapes, purcell_squares]
+    properties:
+      shapes:
+        type: array
+        minItems: 2
+        items: {type: string, pattern: "^-?[0-9.]+,-?[0-9.]+$"}
+      purcell_squares:
+        type: array
+        items: {type: number, exclusiveMinimum: 0, maximum: 3.141592653589793}

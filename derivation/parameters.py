@@ -139,6 +139,15 @@ def resolve(regime: str, **values: Any) -> dict[str, Any]:
     return out
 
 
+def canonical(regime: str, **values: Any) -> dict[str, Any]:
+    """Resolved parameters with numbers as floats: equal dicts mean the same model."""
+    table = PARAMETERS[regime]
+    return {
+        k: (v if table[k].choices or v is None else float(v))
+        for k, v in resolve(regime, **values).items()
+    }
+
+
 def exact(value: Any) -> sp.Expr:
     """A number as an exact sympy value ('0.1' → 1/10; floats by their shortest repr)."""
     return sp.Rational(str(value)) if not isinstance(value, sp.Basic) else value

@@ -18,9 +18,9 @@ from pathlib import Path
 import numpy as np
 
 from swimgeom.derivation import derive
-from swimgeom.derivation.parameters import resolve
+from swimgeom.derivation.parameters import canonical, resolve
 
-from . import estimates, gait, strokes
+from . import estimates, gait, se2, strokes
 from .coordinates import OptimizedCoordinates, optimize
 from .fields import Grid, original
 
@@ -97,7 +97,8 @@ def run_optimize(regime: str, params: dict, grid: Grid, out: Path) -> OptimizedC
 def load_coordinates(path: Path, regime: str, params: dict) -> OptimizedCoordinates:
     """Read optimized coordinates, refusing a file made for another regime or parameters."""
     with np.load(path) as f:
-        if str(f["regime"]) != regime or json.loads(str(f["parameters"])) != params:
+        stored = json.loads(str(f["parameters"]))
+        if str(f["regime"]) != regime or canonical(regime, **stored) != canonical(regime, **params):
             raise ValueError(
                 f"{path} was made for {f['regime']} with {f['parameters']}, not {regime} with "
                 f"{json.dumps(params, sort_keys=True)}: rerun the optimize step"
@@ -128,6 +129,49 @@ def run_fields(
         parameters=json.dumps(params, sort_keys=True),
     )
     progress(f"{regime}: wrote {out} ({points}×{points}, ±{grid.half_width:.4g} rad)")
+
+
+def run_shapes(regime: str, params: dict, coords: OptimizedCoordinates, shapes, out: Path) -> None:
+    """Link end points at given shapes, in the middle-link frame and in the optimized frame.
+
+    JSON: {"half_length", "shapes": [{"alpha", "original": {links, com, mean_angle},
+    "optimized": {...}, "frame": h}]}; links are [[x0, y0], [x1, y1]] per link, tail first.
+    The optimized view places the optimized frame at the origin with θ = 0.
+    """
+    numeric = numeric_model(regime, params)
+    half = swimmer_length(regime, params) / 6
+    items = []
+    for a1, a2 in shapes:
+        poses = numeric.link_poses(a1, a2)
+        h = coords.frame(a1, a2)[0]
+        hinv = se2.inverse(h)
+
+        def view(g, poses=poses):
+            p = se2.compose(g, poses)
+            ends = [
+                [
+                    (p[i, :2] + s * half * np.array([np.cos(p[i, 2]), np.sin(p[i, 2])])).tolist()
+                    for s in (-1, 1)
+                ]
+                for i in range(3)
+            ]
+            return {
+                "links": ends,
+                "com": p[:, :2].mean(axis=0).tolist(),
+                "mean_angle": float(p[:, 2].mean()),
+            }
+
+        items.append(
+            {
+                "alpha": [float(a1), float(a2)],
+                "original": view(np.zeros(3)),
+                "optimized": view(hinv),
+                "frame": h.tolist(),
+            }
+        )
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps({"half_length": half, "shapes": items}, indent=1) + "\n")
+    progress(f"{regime}: wrote {out} ({len(items)} shapes)")
 
 
 def purcell_row(

@@ -67,6 +67,20 @@ def sweep_cmd(args) -> int:
     return 0
 
 
+def shapes_cmd(args) -> int:
+    params = _params(args)
+    coords = analysis.load_coordinates(Path(args.coordinates), args.regime, params)
+    pairs = []
+    for item in args.shape:
+        try:
+            a1, a2 = (float(v) for v in item.split(","))
+        except ValueError:
+            raise ParameterError(f"--shape {item!r} must be ALPHA1,ALPHA2 in radians") from None
+        pairs.append((a1, a2))
+    analysis.run_shapes(args.regime, params, coords, pairs, Path(args.out))
+    return 0
+
+
 def _common(p: argparse.ArgumentParser) -> None:
     p.add_argument("regime", choices=REGIMES)
     p.add_argument("--param", action="append", default=[], metavar="NAME=VALUE")
@@ -86,6 +100,13 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     f.add_argument("--points", type=int, default=61, help="evaluation grid nodes per axis")
     f.add_argument("--out", required=True)
     f.set_defaults(func=fields_cmd)
+
+    h = sub.add_parser("shapes", help="swimmer link positions at shapes, both frames (figures)")
+    _common(h)
+    h.add_argument("--coordinates", required=True)
+    h.add_argument("--shape", action="append", required=True, metavar="ALPHA1,ALPHA2")
+    h.add_argument("--out", required=True)
+    h.set_defaults(func=shapes_cmd)
 
     s = sub.add_parser("sweep", help="Purcell amplitude sweep (paper §6.1)")
     _common(s)

@@ -1,0 +1,11 @@
+# A coarse, CI-sized configuration: `snakemake --configfile config/ci.yaml` (overrides config.yaml)
+grid:
+  half_width: 3.141592653589793
+  optimization_points: 13
+  evaluation_points: 17
+purcell:
+  amplitudes: "0:2.25:0.375"
+  tolerance: 1.0e-8
+figures:
+  shapes: ["0.7,0.9", "-1.2,1.2", "-0.6,0.6", "0.0,0.0", "0.9,0.3", "1.2,-0.4"]
+  purcell_squares: [0.5, 1.5]

@@ -1,0 +1,105 @@
+"""Shared plotting helpers: one style, deterministic output, labelled shape-space axes.
+
+Figures only read files under ``results/``; they never recompute physics.
+"""
+
+import json
+import sys
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+ROWS = ("x", "y", "θ")
+FIELD = {k: rf"$\vec{{A}}^{{{s}}}$" for k, s in zip(ROWS, ("x", "y", r"\theta"), strict=True)}
+REGIME_TITLE = {
+    "low_re": "low Re (RFT, r = 2)",
+    "high_re": "high Re (ideal fluid, a/b = 10)",
+    "high_re_potential_flow": "high Re, potential-flow rotational added mass",
+}
+STYLE = {
+    "font.size": 9,
+    "axes.titlesize": 9,
+    "axes.labelsize": 9,
+    "figure.dpi": 100,
+    "savefig.dpi": 200,
+    "savefig.bbox": "tight",
+    "image.cmap": "RdBu_r",
+    "svg.hashsalt": "swimgeom",
+    "pdf.compression": 9,
+    "figure.constrained_layout.use": True,
+}
+plt.rcParams.update(STYLE)
+
+
+def log_to(snakemake) -> None:
+    """Send this script's stderr to the rule's log file."""
+    if getattr(snakemake, "log", None):
+        sys.stderr = open(snakemake.log[0], "w")  # noqa: SIM115 - lives as long as the script
+
+
+def load(path) -> dict:
+    with np.load(path) as f:
+        return {k: f[k] for k in f.files}
+
+
+def load_json(path):
+    return json.loads(Path(path).read_text())
+
+
+def save(fig, outputs) -> None:
+    """Write PNG and PDF with fixed metadata so reruns give identical bytes."""
+    for out in outputs:
+        out = Path(out)
+        out.parent.mkdir(parents=True, exist_ok=True)
+        if out.suffix == ".pdf":
+            fig.savefig(
+                out,
+                metadata={"CreationDate": None, "ModDate": None, "Producer": None, "Creator": None},
+            )
+        else:
+            fig.savefig(out, metadata={"Software": None})
+    plt.close(fig)
+
+
+def shape_axes(ax, half_width: float, title: str | None = None) -> None:
+    """Square α1–α2 axes with the range stated in ticks and labels."""
+    ax.set_xlim(-half_width, half_width)
+    ax.set_ylim(-half_width, half_width)
+    ax.set_aspect("equal")
+    ticks = np.linspace(-half_width, half_width, 5)
+    if abs(half_width - np.pi) < 1e-9:
+        labels = ["−π", "−π/2", "0", "π/2", "π"]
+    else:
+        labels = [f"{t:.2g}" for t in ticks]
+    ax.set_xticks(ticks, labels)
+    ax.set_yticks(ticks, labels)
+    ax.set_xlabel("α₁ (rad)")
+    ax.set_ylabel("α₂ (rad)")
+    if title:
+        ax.set_title(title)
+
+
+def quiver_field(ax, alpha, field, stride: int) -> None:
+    """Arrows of one connection vector field (n, n, 2), normalised per panel."""
+    a1, a2 = np.meshgrid(alpha, alpha)
+    s = (slice(None, None, stride), slice(None, None, stride))
+    u, v = field[..., 0][s], field[..., 1][s]
+    ax.quiver(
+        a1[s], a2[s], u, v, np.hypot(u, v), cmap="viridis", angles="xy", pivot="mid", width=0.006
+    )
+
+
+def height_map(ax, alpha, height, label: str, levels: int = 21, vmax: float | None = None):
+    """Filled contours of a height function, colour scale symmetric about zero (±vmax)."""
+    m = vmax or float(np.max(np.abs(height))) or 1.0
+    cs = ax.contourf(
+        alpha, alpha, height, levels=np.linspace(-m, m, levels), cmap="RdBu_r", extend="both"
+    )
+    ax.contour(alpha, alpha, height, levels=[0.0], colors="k", linewidths=0.6)
+    cb = ax.figure.colorbar(cs, ax=ax, shrink=0.8, ticks=np.linspace(-m, m, 5), format="%.2g")
+    cb.set_label(label)
+    return cs

@@ -1,0 +1,33 @@
+"""Fig. 5: connection vector fields and height functions in optimized coordinates."""
+
+from swimgeom.figures.common import (
+    FIELD,
+    REGIME_TITLE,
+    ROWS,
+    height_map,
+    load,
+    log_to,
+    plt,
+    quiver_field,
+    save,
+    shape_axes,
+)
+
+log_to(snakemake)
+fig, axes = plt.subplots(4, 3, figsize=(11, 13.5))
+for block, (regime, path) in enumerate(
+    zip(snakemake.params.regimes, snakemake.input.fields, strict=True)
+):
+    f = load(path)
+    alpha = f["alpha"]
+    w = float(alpha[-1])
+    for k in range(3):
+        ax = axes[2 * block, k]
+        quiver_field(ax, alpha, f["fields_optimized"][..., k, :], max(1, len(alpha) // 16))
+        shape_axes(ax, w, f"{FIELD[ROWS[k]]} optimized — {REGIME_TITLE[regime]}")
+        ax = axes[2 * block + 1, k]
+        unit = "rad⁻¹" if k == 2 else "body lengths rad⁻²"
+        height_map(ax, alpha, f["curl_optimized"][..., k], f"curl {FIELD[ROWS[k]]} ({unit})")
+        shape_axes(ax, w, f"{ROWS[k]} height function, optimized")
+fig.suptitle("Optimized coordinates: fields (rows 1, 3) and height functions (rows 2, 4)")
+save(fig, snakemake.output)

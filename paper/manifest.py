@@ -1,0 +1,8 @@
+"""results/MANIFEST.sha256: checksums of every figure, table and the paper (sha256sum format)."""
+
+import hashlib
+from pathlib import Path
+
+paths = sorted(set(snakemake.input))
+lines = [f"{hashlib.sha256(Path(p).read_bytes()).hexdigest()}  {p}" for p in paths]
+Path(snakemake.output[0]).write_text("\n".join(lines) + "\n")

@@ -1,0 +1,29 @@
+"""Numbers quoted in the paper's text, gathered from results/ into one JSON file."""
+
+import json
+from pathlib import Path
+
+import numpy as np
+
+inp = snakemake.input
+out = {"cases": {}}
+for path, coords in zip(inp.summaries, inp.coordinates, strict=True):
+    summary = json.loads(Path(path).read_text())
+    case = Path(path).parent.name
+    with np.load(coords) as f:
+        summary["coordinates_check"] = json.loads(str(f["check"]))
+        summary["grid_points"] = len(f["alpha"])
+        summary["grid_half_width"] = float(f["alpha"][-1])
+    out["cases"][case] = summary
+with np.load(inp.fields_paper) as a, np.load(inp.fields_potential_flow) as b:
+    ca, cb = a["curl_original"][..., 2], b["curl_original"][..., 2]
+    out["added_mass"] = {
+        "max_abs_theta_height_paper": float(np.max(np.abs(ca))),
+        "max_abs_theta_height_potential_flow": float(np.max(np.abs(cb))),
+        "max_abs_difference": float(np.max(np.abs(cb - ca))),
+    }
+out["purcell"] = {
+    case: json.loads(Path(p).read_text())["peak_dx"]
+    for case, p in zip(out["cases"], inp.summaries, strict=True)
+}
+Path(snakemake.output[0]).write_text(json.dumps(out, indent=2, sort_keys=True) + "\n")

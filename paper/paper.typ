@@ -1,0 +1,152 @@
+// Reproduction of Hatton & Choset, "Connection vector fields and optimized coordinates for
+// swimming systems at low and high Reynolds numbers", rebuilt from this repository's results.
+// Every number below is read from results/paper/numbers.json; every figure from results/figures.
+#set document(title: "Connection vector fields and optimized coordinates for three-link swimmers: a reproduction", date: none)
+#set page(paper: "a4", margin: 2cm, numbering: "1")
+#set text(size: 10pt)
+#set par(justify: true)
+#set heading(numbering: "1.")
+#set math.equation(numbering: "(1)")
+
+#let N = json("/results/paper/numbers.json")
+#let low = N.cases.low_re
+#let high = N.cases.high_re
+#let pf = N.cases.high_re_potential_flow
+#let r(x, d: 3) = str(calc.round(x, digits: d))
+#let pct(x) = str(calc.round(100 * x, digits: 2)) + " %"
+
+#let fig(name, caption) = figure(
+  image("/results/figures/" + name + ".png", width: 100%),
+  caption: [#caption #text(size: 8pt, fill: gray.darken(30%))[(script `figures/` #raw(name + ".py"), config `config/config.yaml`)]],
+)
+
+#align(center)[
+  #text(size: 15pt, weight: "bold")[Connection vector fields and optimized coordinates for three-link swimmers at low and high Reynolds numbers: a reproduction]
+  #v(0.4em)
+  after R. L. Hatton and H. Choset · rebuilt end to end by the `swimgeom` workflow
+]
+
+#block(inset: (x: 1.5em))[
+  *Abstract.* We rederive, from link velocity Jacobians and per-link drag or added-mass
+  tensors, the local connection of Purcell's three-link swimmer in viscous (resistive force
+  theory) and ideal (added mass) fluids, and rebuild the paper's connection vector fields,
+  height functions, optimized coordinates and Purcell-stroke analysis. In optimized
+  coordinates the body-velocity integral predicts the net displacement of Purcell strokes up
+  to 1 rad within #pct(low.max_rel_error_bvi_optimized) (low Re) and
+  #pct(high.max_rel_error_bvi_optimized) (high Re), against
+  #pct(low.max_rel_error_bvi_original) and #pct(high.max_rel_error_bvi_original) in the
+  original coordinates.
+]
+
+= The swimmers
+
+The position $g = (x, y, theta) in S E(2)$ is the middle link's frame and the shape is
+$r = (alpha_1, alpha_2)$, with link 1 (the tail) at $-alpha_1$ and link 3 (the head) at
+$+alpha_2$ (@fig1). Each link has half-length $L$; the total length $6L$ is our unit of
+length. The body velocity of link $i$ is $xi_i = J_i (r) mat(xi; dot(r))$, with $J_i$
+derived symbolically from the link poses $g_i (r)$ as
+$hat(xi)_i = g_i^(-1) hat(xi) g_i + g_i^(-1) dot(g)_i$.
+
+*Low Reynolds number.* Resistive force theory gives each link the drag tensor
+$T_i = "diag"(k L, r k L, r k L^3 slash 3)$ (paper eqs. 3–5, drag ratio $r = 2$). The net
+force on the swimmer is $F = sum_i J_i^T T_i J_i mat(xi; dot(r)) = Omega mat(xi; dot(r))$: the
+force maps are the transposes of the velocity Jacobians. $F = 0$ gives
+$ xi = -A(r) dot(r), quad A = Omega_(11)^(-1) Omega_(12). $
+
+*High Reynolds number.* Each elliptical link ($a = L$, $b = L slash 10$) carries the added
+mass $"diag"(rho pi b^2, rho pi a^2, M_theta)$ plus its own inertia at the fluid density
+($m = rho pi a b$, $I = m (a^2 + b^2) slash 4$). The mass matrix
+$MM = sum_i J_i^T (I_i + cal(M)_i) J_i$ has the structure of eq. 14, so $A = II^(-1) (II A)$
+comes out of the same generic computation. Both regimes run through one code path
+(per-link tensor $arrow.r sum J^T T J arrow.r A$); so do the kinematic snake ($r -> infinity$
+without rotational drag) and the floating snake (no added mass).
+
+#fig("fig1_model", [The model and its coordinates.]) <fig1>
+
+= Connection vector fields
+
+The rows of $-A$ are vector fields on the shape space, $xi_k = arrow(A)^k dot dot(r)$
+(@fig2). As in the paper, both swimmers' fields look alike: both fluids resist lateral link
+motion more than longitudinal motion.
+
+#fig("fig2_connection_fields", [Connection vector fields in the original coordinates.]) <fig2>
+
+= Height functions
+
+By Stokes' theorem the net rotation over a stroke is the integral of $"curl" arrow(A)^theta$
+over the enclosed area (@fig3); a clockwise loop around negative height gives a positive
+displacement. For translation, the bracket term makes the total height function
+$D A = "curl" arrow(A) + [arrow(A)_1, arrow(A)_2]$ only an estimate.
+
+#fig("fig3_theta_height", [θ height functions.]) <fig3>
+
+= Optimized coordinates
+
+The θ field is split by Hodge–Helmholtz on the
+$plus.minus #r(low.grid_half_width, d: 2)$ rad square (#low.grid_points × #low.grid_points
+bilinear finite elements, natural boundary conditions); the reference point is moved by a
+coupled least-squares solve. The optimized frame is close to the centre of mass and the mean
+link orientation, as the paper says: the RMS distance between the optimized reference point
+and the centre of mass is #r(low.coordinates_check.rms_beta_xy_minus_centre_of_mass) body
+lengths at low Re and #r(high.coordinates_check.rms_beta_xy_minus_centre_of_mass) at high Re
+(the centre of mass itself is on average #r(low.coordinates_check.rms_centre_of_mass_offset)
+from the middle link), and the RMS difference between $beta_theta$ and the mean orientation
+$(alpha_2 - alpha_1) slash 3$ is #r(low.coordinates_check.rms_beta_theta_minus_mean_orientation)
+and #r(high.coordinates_check.rms_beta_theta_minus_mean_orientation) rad, against an RMS mean
+orientation of #r(low.coordinates_check.rms_mean_orientation) rad (@fig4, @fig5).
+
+#fig("fig4_optimized_shapes", [The swimmer in original and optimized coordinates.]) <fig4>
+#fig("fig5_optimized_fields", [Fields and height functions in optimized coordinates.]) <fig5>
+
+= Purcell's stroke
+
+Clockwise squares $(a, a) -> (a, -a) -> (-a, -a) -> (-a, a)$ were integrated exactly on
+$S E(2)$ (Magnus integrator, tolerance $10^(-10)$). At low Re the forward displacement peaks at
+$a = #r(low.peak_amplitude)$ rad (#r(low.peak_dx, d: 4) body lengths per cycle) and reverses
+sign at $a approx #r(low.sign_reversal_amplitude)$ rad, as Becker et al. found; at high Re
+the peak is at $a = #r(high.peak_amplitude)$ rad (#r(high.peak_dx, d: 4) body lengths) and the
+reversal at $a approx #r(high.sign_reversal_amplitude)$ rad. For $a <= 1$ rad the BVI in
+optimized coordinates is within #pct(low.max_rel_error_bvi_optimized) (low Re) and
+#pct(high.max_rel_error_bvi_optimized) (high Re) of the true displacement; the Lie-bracket
+estimate in original coordinates is within #pct(low.max_rel_error_cbvi_original) and
+#pct(high.max_rel_error_cbvi_original), and the plain original-coordinate BVI is off by up to
+#pct(low.max_rel_error_bvi_original) (@fig6).
+
+#fig("fig6_purcell", [Purcell strokes and the resulting displacements.]) <fig6>
+
+= Optimal strokes
+
+The paper explains Tam and Hosoi's pinched low-Re optimum and Kanso's high-Re ellipses with the
+height functions. The optimizer that computes these strokes here has not been built yet, so
+@fig7 and @fig8 state that they are missing rather than show a stroke.
+
+#fig("fig7_optimal_stroke", [Optimal low-Re stroke (not yet computed).]) <fig7>
+#fig("fig8_high_re_optimal", [High-Re optimal stroke (not yet computed).]) <fig8>
+
+= Rotational added mass
+
+With the potential-flow value $rho pi (a^2 - b^2)^2 slash 8$ instead of the printed
+$rho (a^2 - b^2)^2$, the peak of $|"curl" arrow(A)^theta|$ changes from
+#r(N.added_mass.max_abs_theta_height_paper) to
+#r(N.added_mass.max_abs_theta_height_potential_flow) (largest pointwise difference
+#r(N.added_mass.max_abs_difference)); the Purcell peak moves from #r(high.peak_dx, d: 4) to
+#r(pf.peak_dx, d: 4) body lengths per cycle at $a = #r(pf.peak_amplitude)$ rad (@fig9).
+
+#fig("fig9_added_mass", [Printed versus potential-flow rotational added mass.]) <fig9>
+
+= Errata
+
+- Eq. 6: the terms printed as $L dot(xi)_theta$ are $L xi_theta$ (a velocity, not an
+  acceleration).
+- Eq. 9: the moment row of link 1's force map is $[+L sin alpha_1, -L (1 + cos alpha_1), 1]$,
+  the transpose of the velocity Jacobian of eq. 6; the printed first entry has the wrong sign.
+  We derive every force map as $J_i^T$ rather than copying printed matrices.
+- Eq. 15: the rotational added mass of an ellipse in potential flow is
+  $rho pi (a^2 - b^2)^2 slash 8$; the printed $rho (a^2 - b^2)^2$ lacks the factor $pi slash 8$.
+  The paper's results used the printed value, which we keep by default.
+
+= Reproduction
+
+Everything above was produced by `snakemake --cores all` from a clean clone: the derivation
+(SymPy, cached), C code generation, coordinate optimization, the Purcell sweep, the figures
+and this document. `results/MANIFEST.sha256` lists checksums of every figure, table and this PDF.

@@ -1,0 +1,75 @@
+FIGURES = [
+    "fig1_model",
+    "fig2_connection_fields",
+    "fig3_theta_height",
+    "fig4_optimized_shapes",
+    "fig5_optimized_fields",
+    "fig6_purcell",
+    "fig7_optimal_stroke",
+    "fig8_high_re_optimal",
+    "fig9_added_mass",
+]
+SUMMARY_CASES = ["low_re", "high_re", "high_re_potential_flow"]
+
+
+rule numbers:
+    input:
+        summaries=expand("results/{case}/summary.json", case=SUMMARY_CASES),
+        coordinates=expand(
+            "results/{case}/optimized_coordinates.npz", case=SUMMARY_CASES
+        ),
+        fields_paper="results/high_re/fields.npz",
+        fields_potential_flow="results/high_re_potential_flow/fields.npz",
+    output:
+        "results/paper/numbers.json",
+    log:
+        "logs/paper/numbers.log",
+    benchmark:
+        "logs/benchmarks/paper/numbers.tsv"
+    conda:
+        "../workflow/envs/swimgeom.yaml"
+    script:
+        "numbers.py"
+
+
+rule paper:
+    input:
+        source="paper/paper.typ",
+        numbers="results/paper/numbers.json",
+        figures=expand("results/figures/{fig}.png", fig=FIGURES),
+    output:
+        pdf=report(
+            "results/paper/paper.pdf",
+            caption="caption.rst",
+            category="Paper",
+        ),
+    log:
+        "logs/paper/paper.log",
+    benchmark:
+        "logs/benchmarks/paper/paper.tsv"
+    conda:
+        "../workflow/envs/swimgeom.yaml"
+    script:
+        "build.py"
+
+
+rule manifest:
+    input:
+        expand("results/figures/{fig}.{ext}", fig=FIGURES, ext=["png", "pdf"]),
+        expand("results/{case}/purcell_sweep.csv", case=SUMMARY_CASES),
+        expand("results/{case}/summary.json", case=SUMMARY_CASES),
+        expand(
+            "results/codegen/swimgeom_{regime}.{ext}", regime=REGIMES, ext=["c", "h"]
+        ),
+        "results/paper/numbers.json",
+        "results/paper/paper.pdf",
+    output:
+        "results/MANIFEST.sha256",
+    log:
+        "logs/paper/manifest.log",
+    benchmark:
+        "logs/benchmarks/paper/manifest.tsv"
+    conda:
+        "../workflow/envs/swimgeom.yaml"
+    script:
+        "manifest.py"

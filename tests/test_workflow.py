@@ -1,0 +1,130 @@
+"""The Snakemake workflow end to end on the coarse CI config, in a copy of the repository."""
+
+import hashlib
+import json
+import os
+import re
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+SOURCES = [
+    "Snakefile",
+    "config",
+    "workflow",
+    "derivation/rules.smk",
+    "model/rules.smk",
+    "figures",
+    "paper",
+]
+SNAKEMAKE = [sys.executable, "-m", "snakemake", "--cores", "2", "--configfile", "config/ci.yaml"]
+
+
+def copy_repo(dest: Path) -> Path:
+    for item in SOURCES:
+        src = ROOT / item
+        target = dest / item
+        target.parent.mkdir(parents=True, exist_ok=True)
+        if src.is_dir():
+            shutil.copytree(src, target, ignore=shutil.ignore_patterns("__pycache__"))
+        else:
+            shutil.copy2(src, target)
+    return dest
+
+
+def run(cwd: Path, *extra: str, check: bool = True) -> subprocess.CompletedProcess:
+    return subprocess.run(
+        [*SNAKEMAKE, *extra],
+        cwd=cwd,
+        capture_output=True,
+        text=True,
+        check=check,
+        env=os.environ | {"SWIMGEOM_CACHE": str(cwd.parent / "cache")},
+    )
+
+
+@pytest.fixture(scope="module")
+def clean_run(tmp_path_factory):
+    repo = copy_repo(tmp_path_factory.mktemp("run") / "repo")
+    result = run(repo, check=False)
+    assert result.returncode == 0, result.stderr[-3000:]
+    return repo, result
+
+
+def test_outputs_exist_and_are_consistent(clean_run):
+    repo, result = clean_run
+    manifest = (repo / "results/MANIFEST.sha256").read_text().splitlines()
+    listed = {line.split("  ", 1)[1] for line in manifest}
+    for fig in ["fig1_model", "fig2_connection_fields", "fig6_purcell", "fig9_added_mass"]:
+        assert f"results/figures/{fig}.png" in listed and f"results/figures/{fig}.pdf" in listed
+    assert "results/paper/paper.pdf" in listed
+    for line in manifest:
+        digest, path = line.split("  ", 1)
+        assert hashlib.sha256((repo / path).read_bytes()).hexdigest() == digest
+    assert (repo / "results/paper/paper.pdf").read_bytes().startswith(b"%PDF")
+    numbers = json.loads((repo / "results/paper/numbers.json").read_text())
+    header = (repo / "results/low_re/purcell_sweep.csv").read_text().splitlines()[0]
+    assert (
+        header
+        == "amplitude,dx,dy,dtheta,bvi_x_original,bvi_x_optimized,cbvi_x_original,cbvi_x_optimized"
+    )
+    assert numbers["cases"]["low_re"]["grid_points"] == 13
+    assert "results/paper/paper.pdf" in result.stdout + result.stderr  # the run says where it is
+
+
+def test_noop_rerun_does_nothing(clean_run):
+    repo, _ = clean_run
+    result = run(repo)
+    assert "Nothing to be done" in result.stdout + result.stderr
+
+
+def test_changing_one_parameter_reruns_only_dependents(clean_run, tmp_path):
+    repo, _ = clean_run
+    change = tmp_path / "change.yaml"
+    change.write_text("purcell:\n  amplitudes: '0:2.25:0.75'\n  tolerance: 1.0e-8\n")
+    result = run(repo, "-n", "--configfile", "config/ci.yaml", str(change))
+    jobs = set(re.findall(r"^(?:local)?rule (\w+):", result.stdout + result.stderr, re.M))
+    assert {"purcell_sweep", "fig6_purcell", "numbers", "paper", "manifest"} <= jobs
+    assert not jobs & {"optimize_coordinates", "fields", "codegen", "fig2_connection_fields"}
+
+
+def test_schema_rejects_bad_config_naming_the_key(clean_run, tmp_path):
+    repo, _ = clean_run
+    before = (repo / "results/MANIFEST.sha256").stat().st_mtime_ns
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("grid:\n  half_width: 3.14\n  optimization_points: 2\n  evaluation_points: 17\n")
+    result = run(repo, "--configfile", str(bad), check=False)
+    assert result.returncode != 0
+    assert "optimization_points" in result.stderr and "minimum of 5" in result.stderr
+    assert (repo / "results/MANIFEST.sha256").stat().st_mtime_ns == before
+
+
+def test_killed_run_restarts_to_the_same_manifest(clean_run, tmp_path):
+    repo, _ = clean_run
+    other = copy_repo(tmp_path / "repo")
+    proc = subprocess.Popen(
+        [*SNAKEMAKE],
+        cwd=other,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+        start_new_session=True,
+        env=os.environ | {"SWIMGEOM_CACHE": str(tmp_path / "cache")},
+    )
+    deadline = time.time() + 300
+    while time.time() < deadline and not list((other / "results").glob("*/fields.npz")):
+        time.sleep(0.2)
+    os.killpg(proc.pid, signal.SIGKILL)
+    proc.wait()
+    assert not (other / "results/MANIFEST.sha256").exists()
+    run(other, "--unlock")
+    result = run(other, "--rerun-incomplete", check=False)
+    assert result.returncode == 0, result.stderr[-3000:]
+    assert (other / "results/MANIFEST.sha256").read_text() == (
+        repo / "results/MANIFEST.sha256"
+    ).read_text()
