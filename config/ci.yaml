@@ -9,3 +9,7 @@ purcell:
 figures:
   shapes: ["0.7,0.9", "-1.2,1.2", "-0.6,0.6", "0.0,0.0", "0.9,0.3", "1.2,-0.4"]
   purcell_squares: [0.5, 1.5]
+strokes:
+  order: 2
+  joint_limit: 1.5
+  tolerance: 1.0e-8

@@ -20,3 +20,7 @@ figures:
   # first shape: the Fig. 1 illustration; the rest: the five shapes of Fig. 4 (α1, α2 in rad)
   shapes: ["0.7,0.9", "-1.2,1.2", "-0.6,0.6", "0.0,0.0", "0.9,0.3", "1.2,-0.4"]
   purcell_squares: [0.5, 1.0, 1.5, 2.0]
+strokes:
+  order: 4 # Fourier order of optimized strokes
+  joint_limit: 1.5 # |alpha_i| bound (rad) for the maximum-displacement stroke
+  tolerance: 1.0e-10 # exact re-evaluation tolerance, body lengths

@@ -2,7 +2,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: swimgeom workflow configuration
 type: object
 additionalProperties: false
-required: [regimes, grid, purcell, figures]
+required: [regimes, grid, purcell, figures, strokes]
 properties:
   regimes:
     type: object
@@ -52,3 +52,11 @@ properties:
       purcell_squares:
         type: array
         items: {type: number, exclusiveMinimum: 0, maximum: 3.141592653589793}
+  strokes:
+    type: object
+    additionalProperties: false
+    required: [order, joint_limit, tolerance]
+    properties:
+      order: {type: integer, minimum: 1, maximum: 12}
+      joint_limit: {type: number, exclusiveMinimum: 0, maximum: 3.141592653589793}
+      tolerance: {type: number, exclusiveMinimum: 0, maximum: 1.0e-4}

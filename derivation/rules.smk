@@ -1,4 +1,6 @@
 rule codegen:
+    input:
+        code=SOURCES["derivation"],
     output:
         header="results/codegen/swimgeom_{regime}.h",
         source="results/codegen/swimgeom_{regime}.c",

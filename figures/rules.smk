@@ -1,5 +1,6 @@
 rule fig1_model:
     input:
+        code="figures/common.py",
         shapes="results/low_re/swimmer_shapes.json",
     output:
         report(
@@ -20,6 +21,7 @@ rule fig1_model:
 
 rule fig2_connection_fields:
     input:
+        code="figures/common.py",
         fields=expand("results/{regime}/fields.npz", regime=REGIMES),
     output:
         report(
@@ -42,6 +44,7 @@ rule fig2_connection_fields:
 
 rule fig3_theta_height:
     input:
+        code="figures/common.py",
         fields=expand("results/{regime}/fields.npz", regime=REGIMES),
     output:
         report(
@@ -64,6 +67,7 @@ rule fig3_theta_height:
 
 rule fig4_optimized_shapes:
     input:
+        code="figures/common.py",
         shapes=expand("results/{regime}/swimmer_shapes.json", regime=REGIMES),
     output:
         report(
@@ -86,6 +90,7 @@ rule fig4_optimized_shapes:
 
 rule fig5_optimized_fields:
     input:
+        code="figures/common.py",
         fields=expand("results/{regime}/fields.npz", regime=REGIMES),
     output:
         report(
@@ -108,6 +113,7 @@ rule fig5_optimized_fields:
 
 rule fig6_purcell:
     input:
+        code="figures/common.py",
         fields=["results/low_re/fields.npz"],
         sweeps=expand("results/{regime}/purcell_sweep.csv", regime=REGIMES),
     output:
@@ -132,6 +138,7 @@ rule fig6_purcell:
 
 rule fig9_added_mass:
     input:
+        code="figures/common.py",
         fields=[
             "results/high_re/fields.npz",
             "results/high_re_potential_flow/fields.npz",
@@ -154,6 +161,10 @@ rule fig9_added_mass:
 
 
 rule fig7_optimal_stroke:
+    input:
+        code="figures/common.py",
+        fields="results/low_re/fields.npz",
+        strokes="results/low_re/optimal_strokes.json",
     output:
         report(
             "results/figures/fig7_optimal_stroke.png",
@@ -167,13 +178,15 @@ rule fig7_optimal_stroke:
         "logs/benchmarks/figures/fig7_optimal_stroke.tsv"
     conda:
         "../workflow/envs/swimgeom.yaml"
-    params:
-        message="Optimal low-Re stroke on the A⃗ˣ field and the x height-function contours (paper Fig. 7).\nMissing: the optimal-strokes analysis has not been implemented yet.",
     script:
-        "placeholder.py"
+        "fig7_optimal_stroke.py"
 
 
 rule fig8_high_re_optimal:
+    input:
+        code="figures/common.py",
+        fields="results/high_re/fields.npz",
+        strokes="results/high_re/optimal_strokes.json",
     output:
         report(
             "results/figures/fig8_high_re_optimal.png",
@@ -187,7 +200,5 @@ rule fig8_high_re_optimal:
         "logs/benchmarks/figures/fig8_high_re_optimal.tsv"
     conda:
         "../workflow/envs/swimgeom.yaml"
-    params:
-        message="High-Re optimal stroke and best ellipse on the x height function (paper §6.3).\nMissing: the optimal-strokes analysis has not been implemented yet.",
     script:
-        "placeholder.py"
+        "fig8_high_re_optimal.py"

@@ -257,3 +257,65 @@ def run_sweep(
         f"{regime}: sweep of {len(rows)} amplitudes in {time.perf_counter() - t0:.2f} s → {out}"
     )
     return rows
+
+
+def run_optimal_strokes(
+    regime: str,
+    params: dict,
+    coords: OptimizedCoordinates,
+    order: int,
+    joint_limit: float,
+    tol: float,
+    out: Path,
+) -> dict:
+    """Optimal strokes for the objectives of ``optimal`` and the best circle / Purcell square."""
+    from . import optimal
+
+    if int(order) != order or order < 1:
+        raise ValueError(f"Fourier order must be an integer ≥ 1, got {order!r}")
+    if not 0 < joint_limit <= coords.grid.half_width:
+        raise ValueError(
+            f"joint limit {joint_limit!r} must be in (0, {coords.grid.half_width:g}] "
+            "(the coordinate grid)"
+        )
+    d = derive(regime, **params)
+    numeric = d.numeric()
+    c_tow = optimal.towing_coefficient(d, numeric.values)
+    t0 = time.perf_counter()
+    table = optimal.height_table(numeric, coords)
+    progress(f"{regime}: height-function table in {time.perf_counter() - t0:.2f} s")
+    w = 0.999 * coords.grid.half_width  # strokes stay strictly inside the coordinate grid
+    plans = {
+        "efficiency": (order, "efficiency", w),
+        "max_displacement": (order, "displacement", joint_limit),
+        "best_ellipse": (1, "efficiency", w),
+    }
+    result = {
+        "regime": regime,
+        "parameters": params,
+        "order": order,
+        "joint_limit": joint_limit,
+        "c_tow": c_tow,
+    }
+    objectives = {}
+    for name, (k, kind, bound) in plans.items():
+        objective = optimal.StrokeObjective(numeric, table, k)
+        run = optimal.optimize_stroke(objective, kind, bound, scale=min(1.0, bound / 1.5))
+        dx, s, _, _ = objective.evaluate(run["coefficients"].ravel())
+        est = {"dx": float(dx), "pathlength": float(s), "efficiency": float(dx / s)}
+        objectives[name] = optimal.describe(
+            numeric, coords, run["coefficients"], est, tol, c_tow, run
+        )
+        rate = run["evaluations"] / run["wall_time"]
+        progress(
+            f"{regime}: {name}: Δx = {objectives[name]['dx']:.5f}, "
+            f"Δx/S = {objectives[name]['efficiency']:.5f} (estimate {est['efficiency']:.5f}), "
+            f"{run['iterations']} iterations, {run['wall_time']:.2f} s, "
+            f"{rate:.0f} objective+gradient evaluations/s"
+        )
+    result["objectives"] = objectives
+    result["comparison"] = optimal.best_circle_and_square(numeric, coords, tol, w)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps(result, indent=1) + "\n")
+    progress(f"{regime}: wrote {out}")
+    return result

@@ -81,6 +81,15 @@ def shapes_cmd(args) -> int:
     return 0
 
 
+def strokes_cmd(args) -> int:
+    params = _params(args)
+    coords = analysis.load_coordinates(Path(args.coordinates), args.regime, params)
+    analysis.run_optimal_strokes(
+        args.regime, params, coords, args.order, args.joint_limit, args.tolerance, Path(args.out)
+    )
+    return 0
+
+
 def _common(p: argparse.ArgumentParser) -> None:
     p.add_argument("regime", choices=REGIMES)
     p.add_argument("--param", action="append", default=[], metavar="NAME=VALUE")
@@ -107,6 +116,17 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     h.add_argument("--shape", action="append", required=True, metavar="ALPHA1,ALPHA2")
     h.add_argument("--out", required=True)
     h.set_defaults(func=shapes_cmd)
+
+    o = sub.add_parser("strokes", help="optimal strokes (efficiency, max displacement, ellipse)")
+    _common(o)
+    o.add_argument("--coordinates", required=True)
+    o.add_argument("--order", type=int, default=4, help="Fourier order (default 4)")
+    o.add_argument(
+        "--joint-limit", type=float, default=1.5, help="|α_i| bound for max displacement"
+    )
+    o.add_argument("--tolerance", type=float, default=1e-10)
+    o.add_argument("--out", required=True)
+    o.set_defaults(func=strokes_cmd)
 
     s = sub.add_parser("sweep", help="Purcell amplitude sweep (paper §6.1)")
     _common(s)

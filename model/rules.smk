@@ -1,7 +1,8 @@
 rule optimize_coordinates:
     input:
         # the derivation is cached by the codegen step; every model step then loads it
-        lambda w: f"results/codegen/swimgeom_{case_regime(w)}.c",
+        derived=lambda w: f"results/codegen/swimgeom_{case_regime(w)}.c",
+        code=SOURCES["derivation"] + SOURCES["model"],
     output:
         "results/{case}/optimized_coordinates.npz",
     log:
@@ -22,7 +23,8 @@ rule optimize_coordinates:
 
 rule fields:
     input:
-        "results/{case}/optimized_coordinates.npz",
+        coordinates="results/{case}/optimized_coordinates.npz",
+        code=SOURCES["derivation"] + SOURCES["model"],
     output:
         "results/{case}/fields.npz",
     log:
@@ -36,13 +38,14 @@ rule fields:
         flags=case_flags,
         points=config["grid"]["evaluation_points"],
     shell:
-        "swimgeom fields {params.regime} {params.flags} --coordinates {input}"
+        "swimgeom fields {params.regime} {params.flags} --coordinates {input.coordinates}"
         " --points {params.points} --out {output} > {log} 2>&1"
 
 
 rule swimmer_shapes:
     input:
-        "results/{case}/optimized_coordinates.npz",
+        coordinates="results/{case}/optimized_coordinates.npz",
+        code=SOURCES["derivation"] + SOURCES["model"],
     output:
         "results/{case}/swimmer_shapes.json",
     log:
@@ -56,13 +59,14 @@ rule swimmer_shapes:
         flags=case_flags,
         shapes=" ".join(f"--shape={s}" for s in config["figures"]["shapes"]),
     shell:
-        "swimgeom shapes {params.regime} {params.flags} --coordinates {input}"
+        "swimgeom shapes {params.regime} {params.flags} --coordinates {input.coordinates}"
         " {params.shapes} --out {output} > {log} 2>&1"
 
 
 rule purcell_sweep:
     input:
-        "results/{case}/optimized_coordinates.npz",
+        coordinates="results/{case}/optimized_coordinates.npz",
+        code=SOURCES["derivation"] + SOURCES["model"],
     output:
         csv="results/{case}/purcell_sweep.csv",
         summary="results/{case}/summary.json",
@@ -78,6 +82,30 @@ rule purcell_sweep:
         amplitudes=config["purcell"]["amplitudes"],
         tolerance=config["purcell"]["tolerance"],
     shell:
-        "swimgeom sweep {params.regime} {params.flags} --coordinates {input}"
+        "swimgeom sweep {params.regime} {params.flags} --coordinates {input.coordinates}"
         " --amplitudes {params.amplitudes} --tolerance {params.tolerance}"
         " --out {output.csv} --summary {output.summary} > {log} 2>&1"
+
+
+rule optimal_strokes:
+    input:
+        coordinates="results/{case}/optimized_coordinates.npz",
+        code=SOURCES["derivation"] + SOURCES["model"],
+    output:
+        "results/{case}/optimal_strokes.json",
+    log:
+        "logs/model/strokes_{case}.log",
+    benchmark:
+        "logs/benchmarks/model/strokes_{case}.tsv"
+    conda:
+        "../workflow/envs/swimgeom.yaml"
+    params:
+        regime=case_regime,
+        flags=case_flags,
+        order=config["strokes"]["order"],
+        joint_limit=config["strokes"]["joint_limit"],
+        tolerance=config["strokes"]["tolerance"],
+    shell:
+        "swimgeom strokes {params.regime} {params.flags} --coordinates {input.coordinates}"
+        " --order {params.order} --joint-limit {params.joint_limit}"
+        " --tolerance {params.tolerance} --out {output} > {log} 2>&1"

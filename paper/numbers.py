@@ -22,6 +22,19 @@ with np.load(inp.fields_paper) as a, np.load(inp.fields_potential_flow) as b:
         "max_abs_theta_height_potential_flow": float(np.max(np.abs(cb))),
         "max_abs_difference": float(np.max(np.abs(cb - ca))),
     }
+out["strokes"] = {}
+for path in inp.strokes:
+    data = json.loads(Path(path).read_text())
+    out["strokes"][data["regime"]] = {
+        "c_tow": data["c_tow"],
+        "order": data["order"],
+        "joint_limit": data["joint_limit"],
+        **{
+            name: {k: v for k, v in o.items() if k not in ("samples", "coefficients")}
+            for name, o in data["objectives"].items()
+        },
+        **data["comparison"],
+    }
 out["purcell"] = {
     case: json.loads(Path(p).read_text())["peak_dx"]
     for case, p in zip(out["cases"], inp.summaries, strict=True)

@@ -12,6 +12,7 @@
 #let low = N.cases.low_re
 #let high = N.cases.high_re
 #let pf = N.cases.high_re_potential_flow
+#let S = N.strokes
 #let r(x, d: 3) = str(calc.round(x, digits: d))
 #let pct(x) = str(calc.round(100 * x, digits: 2)) + " %"
 
@@ -35,7 +36,8 @@
   to 1 rad within #pct(low.max_rel_error_bvi_optimized) (low Re) and
   #pct(high.max_rel_error_bvi_optimized) (high Re), against
   #pct(low.max_rel_error_bvi_original) and #pct(high.max_rel_error_bvi_original) in the
-  original coordinates.
+  original coordinates. The speed-optimal low-Re stroke, computed from the height functions and
+checked by exact integration, beats every circle and Purcell square.
 ]
 
 = The swimmers
@@ -116,12 +118,39 @@ estimate in original coordinates is within #pct(low.max_rel_error_cbvi_original)
 
 = Optimal strokes
 
-The paper explains Tam and Hosoi's pinched low-Re optimum and Kanso's high-Re ellipses with the
-height functions. The optimizer that computes these strokes here has not been built yet, so
-@fig7 and @fig8 state that they are missing rather than show a stroke.
+The paper explains Tam and Hosoi's low-Re optimum and Kanso's high-Re ellipses with the height
+functions but computes no optimum; we do. A stroke executed at constant metric speed has power
+$P = (S slash T)^2$ and speed $U = Delta x slash T$, where $S = integral.cont sqrt(dot(r)^T M dot(r)) dif t$
+is the path length in the dissipated-power (low Re) or kinetic-energy (high Re) metric $M$ from
+the derivation. At fixed power $U = sqrt(P) Delta x slash S$, and the towed-swimmer efficiency is
+$c_"tow" (Delta x slash S)^2$, so both are maximised by maximising $Delta x slash S$. Strokes are
+Fourier series of order #S.low_re.order; $Delta x$ is estimated from the optimized total height
+function, the gradient is the Ramasamy–Hatton variational one, and every optimum is
+re-integrated exactly on $S E(2)$.
 
-#fig("fig7_optimal_stroke", [Optimal low-Re stroke (not yet computed).]) <fig7>
-#fig("fig8_high_re_optimal", [High-Re optimal stroke (not yet computed).]) <fig8>
+#let so = S.low_re
+#let sh = S.high_re
+At low Re the speed-optimal stroke reaches $Delta x slash S = #r(so.efficiency.efficiency, d: 4)$
+($Delta x = #r(so.efficiency.dx, d: 4)$ body lengths per cycle, net rotation
+#r(so.efficiency.dtheta, d: 6)) against #r(so.best_circle.efficiency, d: 4) for the best circle and
+#r(so.best_purcell_square.efficiency, d: 4) for the best Purcell square; the height-function
+estimate was #r(so.efficiency.estimate.efficiency, d: 4). Its dimensionless efficiency is
+#r(so.efficiency.dimensionless_efficiency, d: 4). #if so.efficiency.pinched [It is pinched at the
+centre, like Tam and Hosoi's.] else [Unlike Tam and Hosoi's "peanut" it is convex: with
+resistive force theory and no hydrodynamic coupling, the optimum is a rounded oblong.]
+Within joint limits $|alpha_i| <= #so.joint_limit$ rad, the stroke of largest displacement
+($Delta x = #r(so.max_displacement.dx, d: 4)$) #if so.max_displacement.pinched [is pinched,
+bending inwards where the x height function turns positive] else [is convex] (@fig7). At high Re
+the optimum reaches $Delta x slash S = #r(sh.efficiency.efficiency, d: 4)$ and the best ellipse
+#r(sh.best_ellipse.efficiency, d: 4): Kanso's restriction to ellipses costs little. As the paper
+says of Kanso's ellipses, our best ellipse is aligned with the well of the x height function:
+its major axis lies at #r(sh.best_ellipse.principal_axes.tilt_deg, d: 0)° from the $alpha_1$
+axis, along the diagonal well, though it is only mildly elongated (aspect ratio
+#r(sh.best_ellipse.principal_axes.aspect, d: 2)): with the kinetic-energy path length as the
+cost, a rounder, shorter path beats following the well to its ends (@fig8).
+
+#fig("fig7_optimal_stroke", [Optimal low-Re strokes.]) <fig7>
+#fig("fig8_high_re_optimal", [High-Re optimal stroke and best ellipse.]) <fig8>
 
 = Rotational added mass
 

@@ -18,6 +18,7 @@ rule numbers:
         coordinates=expand(
             "results/{case}/optimized_coordinates.npz", case=SUMMARY_CASES
         ),
+        strokes=expand("results/{regime}/optimal_strokes.json", regime=REGIMES),
         fields_paper="results/high_re/fields.npz",
         fields_potential_flow="results/high_re_potential_flow/fields.npz",
     output:
@@ -58,6 +59,7 @@ rule manifest:
         expand("results/figures/{fig}.{ext}", fig=FIGURES, ext=["png", "pdf"]),
         expand("results/{case}/purcell_sweep.csv", case=SUMMARY_CASES),
         expand("results/{case}/summary.json", case=SUMMARY_CASES),
+        expand("results/{regime}/optimal_strokes.json", regime=REGIMES),
         expand(
             "results/codegen/swimgeom_{regime}.{ext}", regime=REGIMES, ext=["c", "h"]
         ),

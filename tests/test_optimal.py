@@ -1,0 +1,98 @@
+"""Optimal strokes: exact gradients, optimality against circles and squares, symmetry."""
+
+import numpy as np
+import pytest
+
+from swimgeom.model import gait, optimal, strokes
+from swimgeom.model.coordinates import optimize
+from swimgeom.model.fields import Grid
+
+
+@pytest.fixture(scope="module")
+def low_re(models):
+    n = models["low_re"]
+    coords = optimize(n, Grid(31))
+    table = optimal.height_table(n, coords, points=101)
+    objective = optimal.StrokeObjective(n, table, 3)
+    run = optimal.optimize_stroke(objective, "efficiency", np.pi, 1.0)
+    return n, coords, objective, run
+
+
+def efficiency(objective, p):
+    dx, s, _, _ = objective.evaluate(p)
+    return dx / s
+
+
+def test_gradient_matches_finite_differences(low_re):
+    _, _, objective, _ = low_re
+    rng = np.random.default_rng(4)
+    p = optimal.starts(3, 1.0)[4] + 0.05 * rng.normal(size=14)
+    dx, s, gdx, gs = objective.evaluate(p)
+    h = 1e-6
+    for i in range(len(p)):
+        e = np.zeros_like(p)
+        e[i] = h
+        up, down = objective.evaluate(p + e), objective.evaluate(p - e)
+        assert (up[0] - down[0]) / (2 * h) == pytest.approx(gdx[i], abs=1e-7)
+        assert (up[1] - down[1]) / (2 * h) == pytest.approx(gs[i], abs=1e-7)
+
+
+def test_estimate_matches_exact_integration_closely(low_re):
+    n, coords, objective, run = low_re
+    stroke = optimal.to_stroke(run["coefficients"])
+    exact = optimal.exact_evaluation(n, coords, stroke, 1e-10)
+    dx_est, s, _, _ = objective.evaluate(run["coefficients"].ravel())
+    assert s == pytest.approx(exact["pathlength"], rel=1e-9)
+    assert dx_est == pytest.approx(exact["dx"], rel=0.03)  # the optimized-coordinate estimate
+
+
+def test_optimum_beats_circles_and_squares(low_re):
+    n, coords, _, run = low_re
+    best = optimal.exact_evaluation(n, coords, optimal.to_stroke(run["coefficients"]), 1e-10)[
+        "efficiency"
+    ]
+    for a in np.linspace(0.3, 2.2, 12):
+        for stroke in (strokes.circle((0, 0), a), strokes.purcell_square(a)):
+            assert optimal.exact_evaluation(n, coords, stroke, 1e-9)["efficiency"] < best
+
+
+def test_local_optimality(low_re):
+    _, _, objective, run = low_re
+    p = run["coefficients"].ravel()
+    f0 = efficiency(objective, p)
+    for i in range(len(p)):
+        for eps in (1e-3, -1e-3):
+            q = p.copy()
+            q[i] += eps
+            assert efficiency(objective, q) <= f0 + 1e-9
+
+
+def test_time_reversal_and_symmetry(low_re):
+    n, coords, _, run = low_re
+    stroke = optimal.to_stroke(run["coefficients"])
+    forward = gait.integrate(coords.body_velocity(n), stroke, tol=1e-11).displacement
+    samples = stroke.position(np.arange(256) / 256)
+    reversed_stroke = strokes.Sampled(samples[::-1])
+    backward = gait.integrate(coords.body_velocity(n), reversed_stroke, tol=1e-11).displacement
+    assert backward[0] == pytest.approx(-forward[0], rel=1e-3)  # the spline resampling costs ~1e-4
+    assert abs(forward[2]) < 1e-8  # zero net rotation: it swims straight
+    # point symmetric about the straight shape: r(t + 1/2) = −r(t)
+    np.testing.assert_allclose(
+        stroke.position(np.arange(64) / 64 + 0.5), -stroke.position(np.arange(64) / 64), atol=1e-6
+    )
+
+
+def test_joint_limits_are_respected(models):
+    n = models["low_re"]
+    coords = optimize(n, Grid(31))
+    objective = optimal.StrokeObjective(n, optimal.height_table(n, coords, points=101), 2)
+    run = optimal.optimize_stroke(objective, "displacement", 1.2, 0.8)
+    r = optimal.to_stroke(run["coefficients"]).position(np.linspace(0, 1, 2001))
+    assert np.max(np.abs(r)) <= 1.2
+
+
+def test_pinch_detection():
+    t = np.linspace(0, 2 * np.pi, 200, endpoint=False)
+    assert not optimal.is_pinched(np.column_stack([np.cos(t), 0.5 * np.sin(t)]))
+    r = 1 + 0.7 * np.cos(2 * t)  # a peanut: waist at θ = ±π/2
+    assert optimal.is_pinched(np.column_stack([r * np.cos(t), r * np.sin(t)]))
