@@ -1,4 +1,7 @@
-"""results/MANIFEST.sha256: checksums of every figure, table and the paper (sha256sum format)."""
+"""results/MANIFEST.sha256: checksums of every figure, table and the paper (sha256sum format).
+
+optimal_strokes.json is not listed: it records wall-clock times, so its bytes differ between
+runs; every number the paper takes from it goes through numbers.json, which is listed."""
 
 import hashlib
 from pathlib import Path

@@ -30,7 +30,8 @@ for path in inp.strokes:
         "order": data["order"],
         "joint_limit": data["joint_limit"],
         **{
-            name: {k: v for k, v in o.items() if k not in ("samples", "coefficients")}
+            # wall_time is left out: numbers.json (and the paper) must be reproducible bytes
+            name: {k: v for k, v in o.items() if k not in ("samples", "coefficients", "wall_time")}
             for name, o in data["objectives"].items()
         },
         **data["comparison"],

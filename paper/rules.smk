@@ -59,7 +59,6 @@ rule manifest:
         expand("results/figures/{fig}.{ext}", fig=FIGURES, ext=["png", "pdf"]),
         expand("results/{case}/purcell_sweep.csv", case=SUMMARY_CASES),
         expand("results/{case}/summary.json", case=SUMMARY_CASES),
-        expand("results/{regime}/optimal_strokes.json", regime=REGIMES),
         expand(
             "results/codegen/swimgeom_{regime}.{ext}", regime=REGIMES, ext=["c", "h"]
         ),

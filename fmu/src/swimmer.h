@@ -1,0 +1,37 @@
+/* The three-link swimmer model behind the FMU: parameters, state, integration.
+ * Conventions: body frame on the middle link; link 1 at -alpha1, link 3 at +alpha2;
+ * xi = -A(alpha) alpha_dot; pose (x, y, theta) of the middle link in the world. */
+#ifndef SWIMGEOM_SWIMMER_H
+#define SWIMGEOM_SWIMMER_H
+
+#include <stddef.h>
+
+typedef void (*swimmer_logger)(void *env, int is_error, const char *message);
+
+typedef struct {
+    /* integer parameters */
+    int regime, added_mass, gait;
+    /* real parameters, inputs (names as in modelDescription.xml) */
+    double length, drag_ratio, aspect_ratio, fluid_density;
+    double alpha1_start, alpha2_start, x_start, y_start, theta_start;
+    double gait_amplitude, gait_period, ellipse_amplitude1, ellipse_amplitude2, ellipse_phase;
+    double tolerance;
+    double alpha1_dot, alpha2_dot;
+    /* continuous state [alpha1, alpha2, x, y, theta] at time */
+    double time;
+    double state[5];
+} SwimmerData;
+
+/* Set parameter and input defaults (from the variable table). */
+void swimmer_defaults(SwimmerData *d);
+/* Check every parameter; on failure log "<name> = <value>: <why>" and return -1. */
+int swimmer_validate(const SwimmerData *d, swimmer_logger log, void *env);
+/* Initial state from the start parameters (or the built-in gait at t = 0). */
+void swimmer_initialize(SwimmerData *d, double start_time);
+/* Advance to time + h, landing exactly on it. On error (non-finite input, singular shape,
+ * step-size underflow) logs, leaves d unchanged and returns -1. */
+int swimmer_step(SwimmerData *d, double h, swimmer_logger log, void *env);
+/* Outputs at the current state: xi[3], and the optimized frame pose opt[3]. Returns 0/-1. */
+int swimmer_outputs(const SwimmerData *d, double xi[3], double opt[3]);
+
+#endif
