@@ -8,7 +8,8 @@ from .variables import VARIABLES
 def index_html(token: str) -> str:
     rows = "\n".join(
         f"<tr><td><code>{v.name}</code></td><td>{v.causality}</td><td>{v.type}</td>"
-        f"<td>{'' if v.start is None else v.start}</td><td>{escape(v.unit)}</td><td>{escape(v.description)}</td></tr>"
+        f"<td>{'' if v.start is None else v.start}</td><td>{escape(v.unit)}</td>"
+        f"<td>{escape(v.description)}</td></tr>"
         for v in VARIABLES
     )
     return f"""<!DOCTYPE html>

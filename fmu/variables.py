@@ -133,6 +133,7 @@ def config_h(guid_text: str) -> str:
         f'#define MODEL_GUID "{guid_text}"',
         "",
         "typedef enum {",
+        "    vr_time = 0, /* the independent variable (FMI 3) */",
         *[f"    vr_{v.name} = {value_reference(v)}," for v in VARIABLES],
         "} ValueReference;",
         "",
@@ -253,6 +254,7 @@ def model_description_fmi3(guid_text: str, documentation: str) -> str:
         *_log_categories(),
         '  <DefaultExperiment startTime="0" stopTime="1" stepSize="0.01"/>',
         "  <ModelVariables>",
+        '    <Float64 name="time" valueReference="0" causality="independent" variability="continuous" unit="s" description="simulation time"/>',
     ]
     for v in VARIABLES:
         variability = "fixed" if v.causality == "parameter" else "continuous"

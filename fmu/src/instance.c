@@ -1,0 +1,315 @@
+/* FMI-version-independent instance logic (see instance.h). Every failure logs a message naming
+ * the problem and returns -1 without touching the model data. */
+#include "instance.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "config.h"
+
+#define MAGIC 0x5357494du
+
+void instance_message(Instance *c, int status, const char *fmt, ...)
+{
+    char msg[512];
+    va_list ap;
+    if (!c || !c->log) return;
+    if (status == STATUS_OK && !c->logging) return;
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    va_end(ap);
+    c->log(c, status, status == STATUS_OK ? "logEvents" : "logStatusError", msg);
+}
+
+static void model_logger(void *env, int is_error, const char *message)
+{
+    instance_message((Instance *)env, is_error ? STATUS_ERROR : STATUS_OK, "%s", message);
+}
+
+Instance *instance_new(const char *name, const char *token, instance_log log, void (*logger)(void), void *env,
+                       int logging)
+{
+    Instance probe, *c;
+    if (!log || !logger) return NULL; /* both standards require a logger */
+    memset(&probe, 0, sizeof probe);
+    probe.log = log;
+    probe.logger = logger;
+    probe.env = env;
+    snprintf(probe.name, sizeof probe.name, "%s", name && *name ? name : "?");
+    if (!name || !*name) {
+        instance_message(&probe, STATUS_ERROR, "Missing instance name");
+        return NULL;
+    }
+    if (!token || strcmp(token, MODEL_GUID) != 0) {
+        instance_message(&probe, STATUS_ERROR, "Expected GUID/instantiation token %s but was %s", MODEL_GUID,
+                         token ? token : "(null)");
+        return NULL;
+    }
+    c = (Instance *)calloc(1, sizeof *c);
+    if (!c) return NULL;
+    *c = probe;
+    c->magic = MAGIC;
+    c->logging = logging ? 1 : 0;
+    c->state = Instantiated;
+    swimmer_defaults(&c->data);
+    return c;
+}
+
+void instance_free(Instance *c)
+{
+    if (!c || c->magic != MAGIC) return;
+    c->magic = 0;
+    free(c);
+}
+
+Instance *instance_begin(void *comp, int mask, const char *function)
+{
+    Instance *c = (Instance *)comp;
+    if (!c || c->magic != MAGIC) return NULL;
+    if (!(c->state & mask)) {
+        instance_message(c, STATUS_ERROR, "Illegal call sequence: %s is not allowed in the current state", function);
+        c->state = Failed;
+        return NULL;
+    }
+    return c;
+}
+
+int instance_fail(Instance *c)
+{
+    c->state = Failed;
+    return -1;
+}
+
+int instance_set_logging(Instance *c, int on, size_t n, const char *const categories[])
+{
+    size_t i;
+    if (n > 0 && !categories) return instance_fail(c);
+    for (i = 0; i < n; ++i)
+        if (!categories[i] || (strcmp(categories[i], "logEvents") && strcmp(categories[i], "logStatusError"))) {
+            instance_message(c, STATUS_ERROR, "Unknown log category %s", categories[i] ? categories[i] : "(null)");
+            return instance_fail(c);
+        }
+    c->logging = on ? 1 : 0;
+    return 0;
+}
+
+int instance_exit_initialization(Instance *c)
+{
+    if (swimmer_validate(&c->data, model_logger, c) != 0) return instance_fail(c);
+    swimmer_initialize(&c->data, c->data.time);
+    c->state = StepComplete;
+    return 0;
+}
+
+int instance_do_step(Instance *c, double t, double h)
+{
+    if (!isfinite(t) || fabs(t - c->data.time) > 1e-9 * (1.0 + fabs(t))) {
+        instance_message(c, STATUS_ERROR, "Expected currentCommunicationPoint = %.17g but was %.17g", c->data.time, t);
+        return instance_fail(c);
+    }
+    if (swimmer_step(&c->data, h, model_logger, c) != 0) return instance_fail(c);
+    return 0;
+}
+
+static int get_real(Instance *c, unsigned vr, double *v)
+{
+    const SwimmerData *d = &c->data;
+    double xi[3], opt[3];
+    switch (vr) {
+#define X(name) \
+    case vr_##name: *v = d->name; return 0;
+        SWIMGEOM_REAL_PARAMETERS(X) SWIMGEOM_REAL_INPUTS(X)
+#undef X
+    case vr_time: *v = d->time; return 0;
+    case vr_alpha1: *v = d->state[0]; return 0;
+    case vr_alpha2: *v = d->state[1]; return 0;
+    case vr_x: *v = d->state[2]; return 0;
+    case vr_y: *v = d->state[3]; return 0;
+    case vr_theta: *v = d->state[4]; return 0;
+    case vr_xi_x: case vr_xi_y: case vr_xi_theta: case vr_x_opt: case vr_y_opt: case vr_theta_opt:
+        if (c->state & (Instantiated | InitializationMode)) {
+            *v = 0.0; /* outputs are calculated from exitInitializationMode on */
+            return 0;
+        }
+        swimmer_outputs(d, xi, opt);
+        *v = vr == vr_xi_x ? xi[0] : vr == vr_xi_y ? xi[1] : vr == vr_xi_theta ? xi[2]
+           : vr == vr_x_opt ? opt[0] : vr == vr_y_opt ? opt[1] : opt[2];
+        return 0;
+    default:
+        instance_message(c, STATUS_ERROR, "Unknown Real/Float64 value reference %u", vr);
+        return -1;
+    }
+}
+
+int instance_get_real(Instance *c, const unsigned vr[], size_t n, double value[])
+{
+    size_t i;
+    if (n > 0 && (!vr || !value)) return instance_fail(c);
+    for (i = 0; i < n; ++i)
+        if (get_real(c, vr[i], &value[i]) != 0) return instance_fail(c);
+    return 0;
+}
+
+int instance_get_integer(Instance *c, const unsigned vr[], size_t n, int value[])
+{
+    size_t i;
+    if (n > 0 && (!vr || !value)) return instance_fail(c);
+    for (i = 0; i < n; ++i) {
+        switch (vr[i]) {
+#define X(name) \
+    case vr_##name: value[i] = c->data.name; break;
+            SWIMGEOM_INTEGER_PARAMETERS(X)
+#undef X
+        default:
+            instance_message(c, STATUS_ERROR, "Unknown Integer/Int32 value reference %u", vr[i]);
+            return instance_fail(c);
+        }
+    }
+    return 0;
+}
+
+int instance_set_real(Instance *c, const unsigned vr[], size_t n, const double value[])
+{
+    SwimmerData d;
+    size_t i;
+    if (n > 0 && (!vr || !value)) return instance_fail(c);
+    d = c->data; /* all or nothing: commit only if every value is accepted */
+    for (i = 0; i < n; ++i) {
+        switch (vr[i]) {
+#define X(name) \
+    case vr_##name: \
+        if (c->state == StepComplete) { \
+            instance_message(c, STATUS_ERROR, "Parameter %s cannot be set after initialization", #name); \
+            return instance_fail(c); \
+        } \
+        d.name = value[i]; \
+        break;
+            SWIMGEOM_REAL_PARAMETERS(X)
+#undef X
+#define X(name) \
+    case vr_##name: \
+        if (!isfinite(value[i])) { \
+            instance_message(c, STATUS_ERROR, "Input %s = %g is not finite; rejected, state kept", #name, value[i]); \
+            return instance_fail(c); \
+        } \
+        d.name = value[i]; \
+        break;
+            SWIMGEOM_REAL_INPUTS(X)
+#undef X
+        default:
+            instance_message(c, STATUS_ERROR, "Real/Float64 value reference %u is unknown or not settable", vr[i]);
+            return instance_fail(c);
+        }
+    }
+    c->data = d;
+    return 0;
+}
+
+int instance_set_integer(Instance *c, const unsigned vr[], size_t n, const int value[])
+{
+    SwimmerData d;
+    size_t i;
+    if (n > 0 && (!vr || !value)) return instance_fail(c);
+    d = c->data;
+    for (i = 0; i < n; ++i) {
+        switch (vr[i]) {
+#define X(name) \
+    case vr_##name: d.name = value[i]; break;
+            SWIMGEOM_INTEGER_PARAMETERS(X)
+#undef X
+        default:
+            instance_message(c, STATUS_ERROR, "Integer/Int32 value reference %u is unknown or not settable", vr[i]);
+            return instance_fail(c);
+        }
+    }
+    c->data = d;
+    return 0;
+}
+
+int instance_unknown(Instance *c, const char *type, const unsigned vr[], size_t n)
+{
+    if (n == 0) return 0;
+    instance_message(c, STATUS_ERROR, "Unknown %s value reference %u", type, vr ? vr[0] : 0u);
+    return instance_fail(c);
+}
+
+int instance_get_state(Instance *c, void **state)
+{
+    Snapshot *s;
+    if (!state) return instance_fail(c);
+    s = (Snapshot *)*state;
+    if (!s) {
+        s = (Snapshot *)calloc(1, sizeof *s);
+        if (!s) return instance_fail(c);
+        *state = s;
+    } else if (s->magic != MAGIC) {
+        instance_message(c, STATUS_ERROR, "GetFMUState: not a ThreeLinkSwimmer state");
+        return instance_fail(c);
+    }
+    s->magic = MAGIC;
+    s->state = c->state;
+    s->data = c->data;
+    return 0;
+}
+
+int instance_set_state(Instance *c, const void *state)
+{
+    const Snapshot *s = (const Snapshot *)state;
+    if (!s || s->magic != MAGIC) {
+        instance_message(c, STATUS_ERROR, "SetFMUState: not a ThreeLinkSwimmer state");
+        return instance_fail(c);
+    }
+    c->state = s->state;
+    c->data = s->data;
+    return 0;
+}
+
+int instance_free_state(Instance *c, void **state)
+{
+    if (!state) return instance_fail(c);
+    if (*state) {
+        ((Snapshot *)*state)->magic = 0;
+        free(*state);
+        *state = NULL;
+    }
+    return 0;
+}
+
+int instance_serialize(Instance *c, const void *state, unsigned char bytes[], size_t size)
+{
+    if (!state || !bytes || size < sizeof(Snapshot) || ((const Snapshot *)state)->magic != MAGIC) {
+        instance_message(c, STATUS_ERROR, "SerializeFMUState: invalid state or buffer of %u bytes", (unsigned)size);
+        return instance_fail(c);
+    }
+    memcpy(bytes, state, sizeof(Snapshot));
+    return 0;
+}
+
+int instance_deserialize(Instance *c, const unsigned char bytes[], size_t size, void **state)
+{
+    Snapshot s;
+    if (!bytes || !state || size != sizeof(Snapshot)) {
+        instance_message(c, STATUS_ERROR, "DeserializeFMUState: expected %u bytes", (unsigned)sizeof(Snapshot));
+        return instance_fail(c);
+    }
+    memcpy(&s, bytes, sizeof s);
+    if (s.magic != MAGIC || !(s.state & ANY_STATE)) {
+        instance_message(c, STATUS_ERROR, "DeserializeFMUState: not a ThreeLinkSwimmer state");
+        return instance_fail(c);
+    }
+    if (!*state) {
+        *state = calloc(1, sizeof(Snapshot));
+        if (!*state) return instance_fail(c);
+    }
+    memcpy(*state, &s, sizeof s);
+    return 0;
+}
+
+int instance_unsupported(Instance *c, const char *what)
+{
+    instance_message(c, STATUS_ERROR, "%s is not supported by ThreeLinkSwimmer", what);
+    return instance_fail(c);
+}
