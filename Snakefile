@@ -1,4 +1,4 @@
-# swimgeom: derivation → generated C → optimized coordinates → fields → Purcell sweep
+# swimgeom: derivation → generated C → FMU → optimized coordinates → fields → Purcell sweep
 #           → figures → numbers → paper PDF → manifest
 from snakemake.utils import min_version, validate
 
@@ -14,6 +14,7 @@ validate(config, "config/schema.yaml")
 include: "workflow/common.smk"
 include: "derivation/rules.smk"
 include: "model/rules.smk"
+include: "fmu/rules.smk"
 include: "figures/rules.smk"
 include: "paper/rules.smk"
 
@@ -21,6 +22,7 @@ include: "paper/rules.smk"
 onsuccess:
     print(
         "\nswimgeom: done. Paper: results/paper/paper.pdf; figures: results/figures/; "
+        "FMUs: results/fmu/ (import checks in results/fmu/checks.json); "
         "checksums: results/MANIFEST.sha256.\n"
         "HTML report: uv run snakemake --report results/report.html\n"
     )
@@ -30,3 +32,4 @@ rule all:
     default_target: True
     input:
         "results/MANIFEST.sha256",
+        "results/fmu/checks.json",

@@ -127,7 +127,7 @@ def build(
                     fmi,
                     root / "binaries" / plat_win / "ThreeLinkSwimmer.dll",
                     MINGW,
-                    ("-static-libgcc",),
+                    ("-static-libgcc", "-Wl,--no-insert-timestamp"),
                 )
                 say(f"FMI {fmi}: built {plat_linux} and {plat_win}")
             else:

@@ -32,5 +32,5 @@ def case_flags(wildcards):
 # exactly what it affects (shell rules calling the `swimgeom` CLI are otherwise blind to it).
 SOURCES = {
     stage: sorted(glob.glob(f"{stage}/*.py"))
-    for stage in ("derivation", "model", "figures")
+    for stage in ("derivation", "model", "figures", "fmu")
 }

@@ -1,0 +1,67 @@
+"""Import checks of the built FMUs: the validators and simulations real importers run.
+
+``run_checks`` writes a JSON report (and fails loudly if any check fails): fmpy's validator,
+fmutool's conformity check (fmu-manipulation-toolbox), and a Purcell cycle simulated in fmpy
+compared with the Python model's exact displacement.
+"""
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import fmpy
+from fmpy.validation import validate_fmu
+
+from swimgeom.derivation import derive
+from swimgeom.model import gait, strokes
+
+REGIMES = {1: "low_re", 2: "high_re"}
+
+
+def fmutool_check(fmu: Path) -> tuple[bool, str]:
+    tool = Path(sys.executable).parent / "fmutool"  # the console script of fmu-manipulation-toolbox
+    out = subprocess.run(
+        [str(tool), "-input", str(fmu), "-check"],
+        capture_output=True,
+        text=True,
+    )
+    text = out.stdout + out.stderr
+    ok = out.returncode == 0 and "No semantic error" in text and "ERROR" not in text
+    return ok, text
+
+
+def simulate_purcell(fmu: Path, regime: int, amplitude: float, step: float = 0.01, **start) -> dict:
+    values = {"regime": regime, "gait": 1, "gait_amplitude": amplitude, "gait_period": 1.0, **start}
+    r = fmpy.simulate_fmu(str(fmu), start_values=values, stop_time=1.0, step_size=step, output_interval=step, fmi_type="CoSimulation")
+    return {name: float(r[name][-1]) for name in ("x", "y", "theta", "x_opt", "y_opt", "theta_opt")}
+
+
+def python_purcell(regime: int, amplitude: float, tol: float = 1e-12) -> list[float]:
+    numeric = derive(REGIMES[regime]).numeric()
+    return gait.integrate(gait.original_frame(numeric), strokes.purcell_square(amplitude), tol=tol).displacement.tolist()
+
+
+def run_checks(fmus: list[Path], out: Path, amplitude: float = 1.0) -> dict:
+    report = {}
+    failures = []
+    for fmu in fmus:
+        problems = validate_fmu(str(fmu))
+        ok, _ = fmutool_check(fmu)
+        sims = {}
+        for regime in REGIMES:
+            got = simulate_purcell(fmu, regime, amplitude)
+            ref = python_purcell(regime, amplitude)
+            err = max(abs(got[k] - v) for k, v in zip(("x", "y", "theta"), ref, strict=True))
+            sims[REGIMES[regime]] = {"fmu": got, "python": ref, "max_abs_difference": err}
+            if err > 1e-8:
+                failures.append(f"{fmu.name} {REGIMES[regime]}: Purcell displacement differs by {err:.3g}")
+        report[fmu.name] = {"validate_fmu": problems, "fmutool_check": ok, "purcell": sims}
+        if problems:
+            failures.append(f"{fmu.name}: fmpy.validate_fmu: {problems}")
+        if not ok:
+            failures.append(f"{fmu.name}: fmutool -check failed")
+    out.write_text(json.dumps(report, indent=2, sort_keys=True) + "\n")
+    if failures:
+        raise RuntimeError("; ".join(failures))
+    return report

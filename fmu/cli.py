@@ -1,0 +1,36 @@
+"""`swimgeom fmu build | check`: package the generated model as FMUs and check them."""
+
+from pathlib import Path
+
+from . import build as fmu_build
+from . import checks
+
+
+def build_cmd(args) -> int:
+    fmu_build.build(Path(args.codegen), [Path(p) for p in args.coordinates], Path(args.out))
+    return 0
+
+
+def check_cmd(args) -> int:
+    checks.run_checks([Path(p) for p in args.fmu], Path(args.out))
+    return 0
+
+
+def add_commands(sub) -> None:
+    p = sub.add_parser("fmu", help="build or check the ThreeLinkSwimmer FMUs")
+    s = p.add_subparsers(dest="fmu_command", required=True)
+    b = s.add_parser("build", help="FMI 2.0 and 3.0 co-simulation FMUs")
+    b.add_argument("--codegen", default="results/codegen", help="folder of the generated C")
+    b.add_argument(
+        "--coordinates",
+        nargs=3,
+        required=True,
+        metavar=("LOW_RE", "HIGH_RE", "HIGH_RE_POTENTIAL_FLOW"),
+        help="optimized_coordinates.npz of the three cases",
+    )
+    b.add_argument("--out", default="results/fmu")
+    b.set_defaults(func=build_cmd)
+    c = s.add_parser("check", help="validators and a Purcell cycle against the Python model")
+    c.add_argument("fmu", nargs="+")
+    c.add_argument("--out", required=True, help="JSON report")
+    c.set_defaults(func=check_cmd)
