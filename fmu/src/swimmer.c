@@ -60,11 +60,12 @@ static void shape_at(const SwimmerData *d, double t, const double y[5], double r
     if (d->gait == 1) {
         const double a = d->gait_amplitude, T = d->gait_period;
         const double v[5][2] = {{a, a}, {a, -a}, {-a, -a}, {-a, a}, {a, a}};
-        double s = fmod(t, T) / T;
+        double s = fmod(t, T) / T, edge;
         int k;
+        if (!isfinite(s)) s = 0.0; /* invalid period or time: outputs become NaN, never UB */
         if (s < 0) s += 1.0;
-        k = (int)floor(4.0 * s);
-        if (k > 3) k = 3;
+        edge = floor(4.0 * s);
+        k = edge >= 3.0 ? 3 : edge <= 0.0 ? 0 : (int)edge;
         r[0] = v[k][0] + (4.0 * s - k) * (v[k + 1][0] - v[k][0]);
         r[1] = v[k][1] + (4.0 * s - k) * (v[k + 1][1] - v[k][1]);
         rdot[0] = 4.0 / T * (v[k + 1][0] - v[k][0]);

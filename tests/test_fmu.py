@@ -1,0 +1,228 @@
+"""The FMUs in real importers (fmpy, libcosimpy, our own C driver natively and under wine),
+their validators, rebuilds from sources/, and misuse under AddressSanitizer and valgrind."""
+
+import os
+import re
+import shutil
+import subprocess
+import zipfile
+from pathlib import Path
+
+import fmpy
+import numpy as np
+import pytest
+from fmpy.build import build_platform_binary
+from fmpy.validation import validate_fmu
+
+from swimgeom.derivation import derive
+from swimgeom.derivation.codegen import c_prefix, generate_c
+from swimgeom.fmu import build as fmu_build
+from swimgeom.fmu import checks
+from swimgeom.model import analysis, gait, se2, strokes
+from swimgeom.model.fields import Grid
+
+DRIVER = Path(__file__).parent / "c" / "fmi2_driver.c"
+HEADERS = fmu_build.HEADERS
+IN_CI = bool(os.environ.get("CI"))
+
+
+def require(tool: str) -> str:
+    """A tool the test needs: in CI its absence is a failure (.ci/run installs it), else a skip."""
+    path = shutil.which(tool)
+    if path is None:
+        if IN_CI:
+            pytest.fail(f"{tool} is not installed; .ci/run must install it")
+        pytest.skip(f"{tool} not installed")
+    return path
+
+
+@pytest.fixture(scope="module")
+def built(tmp_path_factory):
+    root = tmp_path_factory.mktemp("fmu")
+    codegen = root / "codegen"
+    codegen.mkdir()
+    for regime in ("low_re", "high_re"):
+        d = derive(regime)
+        header, source = generate_c(d)
+        (codegen / f"{c_prefix(d)}.h").write_text(header)
+        (codegen / f"{c_prefix(d)}.c").write_text(source)
+    coords = []
+    for name, (regime, params) in zip(("low", "high", "pf"), fmu_build.TABLE_CASES, strict=True):
+        path = root / f"{name}.npz"
+        analysis.run_optimize(regime, params, Grid(31), path)
+        coords.append(path)
+    fmi2, fmi3 = fmu_build.build(codegen, coords, root / "out")
+    guid = re.search(r'guid="([^"]+)"', zipfile.ZipFile(fmi2).read("modelDescription.xml").decode()).group(1)
+    return {"fmi2": fmi2, "fmi3": fmi3, "guid": guid, "root": root, "coords": coords}
+
+
+def python_displacement(regime: str, amplitude: float = 1.0) -> np.ndarray:
+    return gait.integrate(gait.original_frame(derive(regime).numeric()), strokes.purcell_square(amplitude), tol=1e-12).displacement
+
+
+@pytest.mark.parametrize("version", ["fmi2", "fmi3"])
+def test_validators_pass(built, version):
+    assert validate_fmu(str(built[version])) == []
+    ok, text = checks.fmutool_check(built[version])
+    assert ok, text
+
+
+@pytest.mark.parametrize("version", ["fmi2", "fmi3"])
+@pytest.mark.parametrize("regime", [1, 2])
+def test_purcell_in_fmpy_matches_python(built, version, regime):
+    got = checks.simulate_purcell(built[version], regime, 1.0)
+    ref = python_displacement(checks.REGIMES[regime])
+    np.testing.assert_allclose([got["x"], got["y"], got["theta"]], ref, atol=1e-8)
+
+
+def test_optimized_frame_output(built):
+    got = checks.simulate_purcell(built["fmi2"], 1, 1.0)
+    coords = analysis.load_coordinates(built["coords"][0], "low_re", {})
+    h = coords.frame(1.0, 1.0)[0]  # the Purcell square ends where it started, at (a, a)
+    expected = se2.compose(np.array([got["x"], got["y"], got["theta"]]), h)
+    np.testing.assert_allclose([got["x_opt"], got["y_opt"], got["theta_opt"]], expected, atol=1e-6)
+
+
+def test_purcell_in_libcosimpy_matches_python(built):
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimObserver import CosimObserver
+    from libcosimpy.CosimSlave import CosimLocalSlave
+
+    ex = CosimExecution.from_step_size(step_size=10_000_000)  # nanoseconds: 0.01 s
+    slave = ex.add_local_slave(CosimLocalSlave(fmu_path=str(built["fmi2"]), instance_name="swimmer"))
+    observer = CosimObserver.create_last_value()
+    ex.add_observer(observer)
+    vr = {v.name.decode(): v.reference for v in ex.slave_variables(slave)}
+    ex.integer_initial_value(slave, vr["regime"], 2)
+    ex.integer_initial_value(slave, vr["gait"], 1)
+    ex.real_initial_value(slave, vr["gait_amplitude"], 1.0)
+    ex.simulate_until(target_time=1_000_000_000)
+    got = observer.last_real_values(slave, [vr["x"], vr["y"], vr["theta"]])
+    np.testing.assert_allclose(got, python_displacement("high_re"), atol=1e-8)
+
+
+@pytest.mark.parametrize("version", ["fmi2", "fmi3"])
+def test_external_inputs_match_builtin_gait(built, version):
+    a, quarter = 1.0, 0.25
+    times, d1, d2 = [], [], []
+    for k, (v1, v2) in enumerate([(0, -2 * a), (-2 * a, 0), (0, 2 * a), (2 * a, 0)]):
+        for t in (k * quarter, (k + 1) * quarter):
+            times.append(t)
+            d1.append(v1 / quarter)
+            d2.append(v2 / quarter)
+    signals = np.array(list(zip(times, d1, d2, strict=True)), dtype=[("time", float), ("alpha1_dot", float), ("alpha2_dot", float)])
+    r = fmpy.simulate_fmu(
+        str(built[version]),
+        start_values={"regime": 1, "gait": 0, "alpha1_start": a, "alpha2_start": a},
+        input=signals,
+        stop_time=1.0,
+        step_size=0.01,
+        output_interval=0.01,
+        fmi_type="CoSimulation",
+    )
+    np.testing.assert_allclose([r["x"][-1], r["y"][-1], r["theta"][-1]], python_displacement("low_re"), atol=1e-8)
+    np.testing.assert_allclose([r["alpha1"][-1], r["alpha2"][-1]], [a, a], atol=1e-10)
+
+
+@pytest.mark.parametrize("version", ["fmi2", "fmi3"])
+def test_rebuild_from_sources(built, version, tmp_path):
+    require("cmake")
+    unzipped = tmp_path / version
+    with zipfile.ZipFile(built[version]) as z:
+        z.extractall(unzipped)
+    shutil.rmtree(unzipped / "binaries")
+    (tmp_path / "build").mkdir()
+    build_platform_binary(unzipped, build_dir=tmp_path / "build")
+    rebuilt = checks.simulate_purcell(unzipped, 1, 1.0)
+    original = checks.simulate_purcell(built[version], 1, 1.0)
+    for k in ("x", "y", "theta"):
+        assert rebuilt[k] == pytest.approx(original[k], abs=1e-12)
+
+
+def test_instances_are_independent(built):
+    from fmpy import extract, read_model_description
+    from fmpy.fmi2 import FMU2Slave
+
+    md = read_model_description(str(built["fmi2"]))
+    where = extract(str(built["fmi2"]))
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    slaves = []
+    for regime in (1, 2):
+        s = FMU2Slave(guid=md.guid, unzipDirectory=where, modelIdentifier="ThreeLinkSwimmer", instanceName=f"s{regime}")
+        s.instantiate()
+        s.setupExperiment(startTime=0.0)
+        s.setInteger([vr["regime"], vr["gait"]], [regime, 1])
+        s.enterInitializationMode()
+        s.exitInitializationMode()
+        slaves.append(s)
+    for i in range(100):  # interleaved steps of two instances at once
+        for s in slaves:
+            s.doStep(currentCommunicationPoint=0.01 * i, communicationStepSize=0.01)
+    state = slaves[0].getFMUstate()
+    blob = slaves[0].serializeFMUstate(state)
+    x_low = slaves[0].getReal([vr["x"]])[0]
+    slaves[0].doStep(currentCommunicationPoint=1.0, communicationStepSize=0.3)
+    slaves[0].setFMUstate(slaves[0].deSerializeFMUstate(blob))
+    assert slaves[0].getReal([vr["x"]])[0] == x_low
+    np.testing.assert_allclose(x_low, python_displacement("low_re")[0], atol=1e-8)
+    np.testing.assert_allclose(slaves[1].getReal([vr["x"]])[0], python_displacement("high_re")[0], atol=1e-8)
+    for s in slaves:
+        s.terminate()
+        s.freeInstance()
+
+
+def _unzip_binary(built, tmp_path) -> Path:
+    with zipfile.ZipFile(built["fmi2"]) as z:
+        z.extractall(tmp_path / "fmu")
+    return tmp_path / "fmu"
+
+
+def test_misuse_is_rejected_with_named_messages(built, tmp_path):
+    fmu = _unzip_binary(built, tmp_path)
+    exe = tmp_path / "driver"
+    subprocess.run(["cc", "-std=c99", "-O2", f"-I{HEADERS}", str(DRIVER), "-o", str(exe), "-ldl", "-lm"], check=True)
+    out = subprocess.run([str(exe), str(fmu / "binaries/linux64/ThreeLinkSwimmer.so"), "misuse", built["guid"]], capture_output=True, text=True, env=os.environ | {"DRIVER_VERBOSE": "1"})
+    assert out.returncode == 0 and out.stdout.strip() == "ok", out.stderr
+    for phrase in ("length = -1: must be > 0", "aspect_ratio = 1: must be > 1", "alpha1_dot = nan is not finite", "Illegal call sequence", "Expected GUID"):
+        assert phrase in out.stderr
+
+
+def test_random_call_sequences_under_sanitizers(built, tmp_path):
+    fmu = _unzip_binary(built, tmp_path)
+    src = fmu / "sources"
+    flags = ["-std=c99", "-g", "-O1", "-fsanitize=address,undefined", "-fno-sanitize-recover=all"]
+    lib = tmp_path / "asan.so"
+    sources = [str(src / s) for s in fmu_build._sources(2)]
+    subprocess.run(["cc", *flags, "-shared", "-fPIC", f"-I{src}", f"-I{HEADERS}", *sources, "-o", str(lib), "-lm"], check=True)
+    exe = tmp_path / "driver_asan"
+    subprocess.run(["cc", *flags, f"-I{HEADERS}", str(DRIVER), "-o", str(exe), "-ldl", "-lm"], check=True)
+    for seed in ("1", "2"):
+        out = subprocess.run([str(exe), str(lib), "fuzz", built["guid"], "3000", seed], capture_output=True, text=True)
+        assert out.returncode == 0 and out.stdout.strip() == "ok", out.stderr[-2000:]
+
+
+def test_instantiate_free_cycles_leak_nothing(built, tmp_path):
+    require("valgrind")
+    fmu = _unzip_binary(built, tmp_path)
+    exe = tmp_path / "driver"
+    subprocess.run(["cc", "-std=c99", "-O2", f"-I{HEADERS}", str(DRIVER), "-o", str(exe), "-ldl", "-lm"], check=True)
+    out = subprocess.run(
+        ["valgrind", "-q", "--leak-check=full", "--errors-for-leak-kinds=definite,indirect", "--error-exitcode=9", str(exe), str(fmu / "binaries/linux64/ThreeLinkSwimmer.so"), "cycles", built["guid"], "40"],
+        capture_output=True,
+        text=True,
+    )
+    assert out.returncode == 0 and out.stdout.strip() == "ok", out.stderr[-3000:]
+
+
+def test_win64_dll_under_wine(built, tmp_path):
+    require(fmu_build.MINGW)
+    wine = require("wine")
+    fmu = _unzip_binary(built, tmp_path)
+    dll = fmu / "binaries/win64/ThreeLinkSwimmer.dll"
+    assert dll.exists()
+    exe = tmp_path / "driver.exe"
+    subprocess.run([fmu_build.MINGW, "-std=c99", "-O2", f"-I{HEADERS}", str(DRIVER), "-o", str(exe), "-static"], check=True)
+    env = os.environ | {"WINEDEBUG": "-all", "WINEPREFIX": str(tmp_path / "wine")}
+    out = subprocess.run([wine, str(exe), str(dll), "smoke", built["guid"]], capture_output=True, text=True, env=env, timeout=600)
+    x, y, theta = (float(v) for v in out.stdout.split()[-3:])
+    np.testing.assert_allclose([x, y, theta], python_displacement("low_re"), atol=1e-8)
