@@ -36,7 +36,14 @@ def say(message: str) -> None:
 
 
 def _sources(fmi: int) -> list[str]:
-    return [f"fmi{fmi}.c", "instance.c", "swimmer.c", "beta_table.c", "swimgeom_low_re.c", "swimgeom_high_re.c"]
+    return [
+        f"fmi{fmi}.c",
+        "instance.c",
+        "swimmer.c",
+        "beta_table.c",
+        "swimgeom_low_re.c",
+        "swimgeom_high_re.c",
+    ]
 
 
 def compile_binary(src: Path, fmi: int, out: Path, compiler: str = "cc", extra: tuple = ()) -> None:
@@ -95,7 +102,14 @@ def build(
             root = Path(tmp)
             src = root / "sources"
             src.mkdir()
-            for s in ("instance.c", "instance.h", "swimmer.c", "swimmer.h", "beta_table.c", f"fmi{fmi}.c"):
+            for s in (
+                "instance.c",
+                "instance.h",
+                "swimmer.c",
+                "swimmer.h",
+                "beta_table.c",
+                f"fmi{fmi}.c",
+            ):
                 shutil.copy2(SRC / s, src / s)
             for n, text in generated.items():
                 (src / n).write_text(text)

@@ -33,13 +33,22 @@ def fmutool_check(fmu: Path) -> tuple[bool, str]:
 
 def simulate_purcell(fmu: Path, regime: int, amplitude: float, step: float = 0.01, **start) -> dict:
     values = {"regime": regime, "gait": 1, "gait_amplitude": amplitude, "gait_period": 1.0, **start}
-    r = fmpy.simulate_fmu(str(fmu), start_values=values, stop_time=1.0, step_size=step, output_interval=step, fmi_type="CoSimulation")
+    r = fmpy.simulate_fmu(
+        str(fmu),
+        start_values=values,
+        stop_time=1.0,
+        step_size=step,
+        output_interval=step,
+        fmi_type="CoSimulation",
+    )
     return {name: float(r[name][-1]) for name in ("x", "y", "theta", "x_opt", "y_opt", "theta_opt")}
 
 
 def python_purcell(regime: int, amplitude: float, tol: float = 1e-12) -> list[float]:
     numeric = derive(REGIMES[regime]).numeric()
-    return gait.integrate(gait.original_frame(numeric), strokes.purcell_square(amplitude), tol=tol).displacement.tolist()
+    return gait.integrate(
+        gait.original_frame(numeric), strokes.purcell_square(amplitude), tol=tol
+    ).displacement.tolist()
 
 
 def run_checks(fmus: list[Path], out: Path, amplitude: float = 1.0) -> dict:
@@ -55,7 +64,9 @@ def run_checks(fmus: list[Path], out: Path, amplitude: float = 1.0) -> dict:
             err = max(abs(got[k] - v) for k, v in zip(("x", "y", "theta"), ref, strict=True))
             sims[REGIMES[regime]] = {"fmu": got, "python": ref, "max_abs_difference": err}
             if err > 1e-8:
-                failures.append(f"{fmu.name} {REGIMES[regime]}: Purcell displacement differs by {err:.3g}")
+                failures.append(
+                    f"{fmu.name} {REGIMES[regime]}: Purcell displacement differs by {err:.3g}"
+                )
         report[fmu.name] = {"validate_fmu": problems, "fmutool_check": ok, "purcell": sims}
         if problems:
             failures.append(f"{fmu.name}: fmpy.validate_fmu: {problems}")

@@ -52,12 +52,16 @@ def built(tmp_path_factory):
         analysis.run_optimize(regime, params, Grid(31), path)
         coords.append(path)
     fmi2, fmi3 = fmu_build.build(codegen, coords, root / "out")
-    guid = re.search(r'guid="([^"]+)"', zipfile.ZipFile(fmi2).read("modelDescription.xml").decode()).group(1)
+    guid = re.search(
+        r'guid="([^"]+)"', zipfile.ZipFile(fmi2).read("modelDescription.xml").decode()
+    ).group(1)
     return {"fmi2": fmi2, "fmi3": fmi3, "guid": guid, "root": root, "coords": coords}
 
 
 def python_displacement(regime: str, amplitude: float = 1.0) -> np.ndarray:
-    return gait.integrate(gait.original_frame(derive(regime).numeric()), strokes.purcell_square(amplitude), tol=1e-12).displacement
+    return gait.integrate(
+        gait.original_frame(derive(regime).numeric()), strokes.purcell_square(amplitude), tol=1e-12
+    ).displacement
 
 
 @pytest.mark.parametrize("version", ["fmi2", "fmi3"])
@@ -89,7 +93,9 @@ def test_purcell_in_libcosimpy_matches_python(built):
     from libcosimpy.CosimSlave import CosimLocalSlave
 
     ex = CosimExecution.from_step_size(step_size=10_000_000)  # nanoseconds: 0.01 s
-    slave = ex.add_local_slave(CosimLocalSlave(fmu_path=str(built["fmi2"]), instance_name="swimmer"))
+    slave = ex.add_local_slave(
+        CosimLocalSlave(fmu_path=str(built["fmi2"]), instance_name="swimmer")
+    )
     observer = CosimObserver.create_last_value()
     ex.add_observer(observer)
     vr = {v.name.decode(): v.reference for v in ex.slave_variables(slave)}
@@ -110,7 +116,10 @@ def test_external_inputs_match_builtin_gait(built, version):
             times.append(t)
             d1.append(v1 / quarter)
             d2.append(v2 / quarter)
-    signals = np.array(list(zip(times, d1, d2, strict=True)), dtype=[("time", float), ("alpha1_dot", float), ("alpha2_dot", float)])
+    signals = np.array(
+        list(zip(times, d1, d2, strict=True)),
+        dtype=[("time", float), ("alpha1_dot", float), ("alpha2_dot", float)],
+    )
     r = fmpy.simulate_fmu(
         str(built[version]),
         start_values={"regime": 1, "gait": 0, "alpha1_start": a, "alpha2_start": a},
@@ -120,7 +129,9 @@ def test_external_inputs_match_builtin_gait(built, version):
         output_interval=0.01,
         fmi_type="CoSimulation",
     )
-    np.testing.assert_allclose([r["x"][-1], r["y"][-1], r["theta"][-1]], python_displacement("low_re"), atol=1e-8)
+    np.testing.assert_allclose(
+        [r["x"][-1], r["y"][-1], r["theta"][-1]], python_displacement("low_re"), atol=1e-8
+    )
     np.testing.assert_allclose([r["alpha1"][-1], r["alpha2"][-1]], [a, a], atol=1e-10)
 
 
@@ -148,7 +159,12 @@ def test_instances_are_independent(built):
     vr = {v.name: v.valueReference for v in md.modelVariables}
     slaves = []
     for regime in (1, 2):
-        s = FMU2Slave(guid=md.guid, unzipDirectory=where, modelIdentifier="ThreeLinkSwimmer", instanceName=f"s{regime}")
+        s = FMU2Slave(
+            guid=md.guid,
+            unzipDirectory=where,
+            modelIdentifier="ThreeLinkSwimmer",
+            instanceName=f"s{regime}",
+        )
         s.instantiate()
         s.setupExperiment(startTime=0.0)
         s.setInteger([vr["regime"], vr["gait"]], [regime, 1])
@@ -165,7 +181,9 @@ def test_instances_are_independent(built):
     slaves[0].setFMUstate(slaves[0].deSerializeFMUstate(blob))
     assert slaves[0].getReal([vr["x"]])[0] == x_low
     np.testing.assert_allclose(x_low, python_displacement("low_re")[0], atol=1e-8)
-    np.testing.assert_allclose(slaves[1].getReal([vr["x"]])[0], python_displacement("high_re")[0], atol=1e-8)
+    np.testing.assert_allclose(
+        slaves[1].getReal([vr["x"]])[0], python_displacement("high_re")[0], atol=1e-8
+    )
     for s in slaves:
         s.terminate()
         s.freeInstance()
@@ -180,10 +198,24 @@ def _unzip_binary(built, tmp_path) -> Path:
 def test_misuse_is_rejected_with_named_messages(built, tmp_path):
     fmu = _unzip_binary(built, tmp_path)
     exe = tmp_path / "driver"
-    subprocess.run(["cc", "-std=c99", "-O2", f"-I{HEADERS}", str(DRIVER), "-o", str(exe), "-ldl", "-lm"], check=True)
-    out = subprocess.run([str(exe), str(fmu / "binaries/linux64/ThreeLinkSwimmer.so"), "misuse", built["guid"]], capture_output=True, text=True, env=os.environ | {"DRIVER_VERBOSE": "1"})
+    subprocess.run(
+        ["cc", "-std=c99", "-O2", f"-I{HEADERS}", str(DRIVER), "-o", str(exe), "-ldl", "-lm"],
+        check=True,
+    )
+    out = subprocess.run(
+        [str(exe), str(fmu / "binaries/linux64/ThreeLinkSwimmer.so"), "misuse", built["guid"]],
+        capture_output=True,
+        text=True,
+        env=os.environ | {"DRIVER_VERBOSE": "1"},
+    )
     assert out.returncode == 0 and out.stdout.strip() == "ok", out.stderr
-    for phrase in ("length = -1: must be > 0", "aspect_ratio = 1: must be > 1", "alpha1_dot = nan is not finite", "Illegal call sequence", "Expected GUID"):
+    for phrase in (
+        "length = -1: must be > 0",
+        "aspect_ratio = 1: must be > 1",
+        "alpha1_dot = nan is not finite",
+        "Illegal call sequence",
+        "Expected GUID",
+    ):
         assert phrase in out.stderr
 
 
@@ -193,11 +225,31 @@ def test_random_call_sequences_under_sanitizers(built, tmp_path):
     flags = ["-std=c99", "-g", "-O1", "-fsanitize=address,undefined", "-fno-sanitize-recover=all"]
     lib = tmp_path / "asan.so"
     sources = [str(src / s) for s in fmu_build._sources(2)]
-    subprocess.run(["cc", *flags, "-shared", "-fPIC", f"-I{src}", f"-I{HEADERS}", *sources, "-o", str(lib), "-lm"], check=True)
+    subprocess.run(
+        [
+            "cc",
+            *flags,
+            "-shared",
+            "-fPIC",
+            f"-I{src}",
+            f"-I{HEADERS}",
+            *sources,
+            "-o",
+            str(lib),
+            "-lm",
+        ],
+        check=True,
+    )
     exe = tmp_path / "driver_asan"
-    subprocess.run(["cc", *flags, f"-I{HEADERS}", str(DRIVER), "-o", str(exe), "-ldl", "-lm"], check=True)
+    subprocess.run(
+        ["cc", *flags, f"-I{HEADERS}", str(DRIVER), "-o", str(exe), "-ldl", "-lm"], check=True
+    )
     for seed in ("1", "2"):
-        out = subprocess.run([str(exe), str(lib), "fuzz", built["guid"], "3000", seed], capture_output=True, text=True)
+        out = subprocess.run(
+            [str(exe), str(lib), "fuzz", built["guid"], "3000", seed],
+            capture_output=True,
+            text=True,
+        )
         assert out.returncode == 0 and out.stdout.strip() == "ok", out.stderr[-2000:]
 
 
@@ -205,9 +257,23 @@ def test_instantiate_free_cycles_leak_nothing(built, tmp_path):
     require("valgrind")
     fmu = _unzip_binary(built, tmp_path)
     exe = tmp_path / "driver"
-    subprocess.run(["cc", "-std=c99", "-O2", f"-I{HEADERS}", str(DRIVER), "-o", str(exe), "-ldl", "-lm"], check=True)
+    subprocess.run(
+        ["cc", "-std=c99", "-O2", f"-I{HEADERS}", str(DRIVER), "-o", str(exe), "-ldl", "-lm"],
+        check=True,
+    )
     out = subprocess.run(
-        ["valgrind", "-q", "--leak-check=full", "--errors-for-leak-kinds=definite,indirect", "--error-exitcode=9", str(exe), str(fmu / "binaries/linux64/ThreeLinkSwimmer.so"), "cycles", built["guid"], "40"],
+        [
+            "valgrind",
+            "-q",
+            "--leak-check=full",
+            "--errors-for-leak-kinds=definite,indirect",
+            "--error-exitcode=9",
+            str(exe),
+            str(fmu / "binaries/linux64/ThreeLinkSwimmer.so"),
+            "cycles",
+            built["guid"],
+            "40",
+        ],
         capture_output=True,
         text=True,
     )
@@ -221,8 +287,26 @@ def test_win64_dll_under_wine(built, tmp_path):
     dll = fmu / "binaries/win64/ThreeLinkSwimmer.dll"
     assert dll.exists()
     exe = tmp_path / "driver.exe"
-    subprocess.run([fmu_build.MINGW, "-std=c99", "-O2", f"-I{HEADERS}", str(DRIVER), "-o", str(exe), "-static"], check=True)
+    subprocess.run(
+        [
+            fmu_build.MINGW,
+            "-std=c99",
+            "-O2",
+            f"-I{HEADERS}",
+            str(DRIVER),
+            "-o",
+            str(exe),
+            "-static",
+        ],
+        check=True,
+    )
     env = os.environ | {"WINEDEBUG": "-all", "WINEPREFIX": str(tmp_path / "wine")}
-    out = subprocess.run([wine, str(exe), str(dll), "smoke", built["guid"]], capture_output=True, text=True, env=env, timeout=600)
+    out = subprocess.run(
+        [wine, str(exe), str(dll), "smoke", built["guid"]],
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=600,
+    )
     x, y, theta = (float(v) for v in out.stdout.split()[-3:])
     np.testing.assert_allclose([x, y, theta], python_displacement("low_re"), atol=1e-8)

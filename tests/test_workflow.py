@@ -14,7 +14,7 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-SOURCES = ["Snakefile", "config", "workflow", "derivation", "model", "figures", "paper"]
+SOURCES = ["Snakefile", "config", "workflow", "derivation", "model", "figures", "fmu", "paper"]
 SNAKEMAKE = [sys.executable, "-m", "snakemake", "--cores", "2", "--configfile", "config/ci.yaml"]
 
 
