@@ -73,7 +73,8 @@ def main(fmu: Path) -> None:
     py_rate = 100 / (time.perf_counter() - t0)
     print(f"FMU doStep (C driver): {rate:,.0f} communication steps/s (target ≥ 1,000,000)")
     print(
-        f"Python model (scipy DOP853, same trajectory, 1e-10): {py_rate:,.0f} steps/s → FMU ×{rate / py_rate:,.0f}"
+        f"Python model (scipy DOP853, same trajectory, 1e-10): {py_rate:,.0f} steps/s "
+        f"→ FMU ×{rate / py_rate:,.0f}"
     )
 
 
