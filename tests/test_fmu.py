@@ -212,6 +212,8 @@ def test_misuse_is_rejected_with_named_messages(built, tmp_path):
     for phrase in (
         "length = -1: must be > 0",
         "aspect_ratio = 1: must be > 1",
+        "length = nan: must be finite",
+        "regime = 3: must be 1 (low Re) or 2 (high Re)",
         "alpha1_dot = nan is not finite",
         "Illegal call sequence",
         "Expected GUID",

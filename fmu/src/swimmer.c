@@ -119,6 +119,7 @@ void swimmer_initialize(SwimmerData *d, double start_time)
     double r[2], rdot[2];
     const double y0[5] = {d->alpha1_start, d->alpha2_start, 0, 0, 0};
     d->time = start_time;
+    d->step_size = 0.0;
     shape_at(d, 0.0, y0, r, rdot);
     d->state[0] = r[0];
     d->state[1] = r[1];
@@ -127,8 +128,10 @@ void swimmer_initialize(SwimmerData *d, double start_time)
     d->state[4] = d->theta_start;
 }
 
-/* Dormand–Prince 5(4) over [t, t_end] with a smooth right-hand side (no gait corner inside). */
-static int integrate_piece(const SwimmerData *d, double t, double t_end, double y[5])
+/* Dormand–Prince 5(4) over [t, t_end] with a smooth right-hand side (no gait corner inside).
+ * *h_next carries the controller's step size between calls (0: start afresh); FSAL reuses the
+ * last stage of an accepted step as the first of the next. */
+static int integrate_piece(const SwimmerData *d, double t, double t_end, double y[5], double *h_next)
 {
     static const double c[7] = {0, 1.0 / 5, 3.0 / 10, 4.0 / 5, 8.0 / 9, 1, 1};
     static const double a[7][6] = {
@@ -140,16 +143,16 @@ static int integrate_piece(const SwimmerData *d, double t, double t_end, double 
         {9017.0 / 3168, -355.0 / 33, 46732.0 / 5247, 49.0 / 176, -5103.0 / 18656},
         {35.0 / 384, 0, 500.0 / 1113, 125.0 / 192, -2187.0 / 6784, 11.0 / 84}};
     static const double e[7] = {71.0 / 57600, 0, -71.0 / 16695, 71.0 / 1920, -17253.0 / 339200, 22.0 / 525, -1.0 / 40};
-    double h = t_end - t, k[7][5], xi[3];
-    int steps = 0;
-    if (h <= 0) return 0;
-    h = fmin(h, d->gait_period / 16.0);
+    double h = *h_next > 0 ? *h_next : fmin(t_end - t, d->gait_period / 16.0), k[7][5], xi[3];
+    int steps = 0, have_first = 0;
+    if (t_end - t <= 0) return 0;
     while (t < t_end) {
-        double yt[5], err = 0.0;
+        double yt[5], err = 0.0, proposed = h;
         int s, i, j;
         const int last = (t + h >= t_end);
         if (last) h = t_end - t;
         for (s = 0; s < 7; ++s) {
+            if (s == 0 && have_first) continue; /* k[0] = f(t, y) from the previous step */
             for (i = 0; i < 5; ++i) {
                 yt[i] = y[i];
                 for (j = 0; j < s; ++j) yt[i] += h * a[s][j] * k[j][i];
@@ -163,10 +166,16 @@ static int integrate_piece(const SwimmerData *d, double t, double t_end, double 
         }
         if (!isfinite(err)) return -1;
         if (err <= 1.0) {
-            for (i = 0; i < 5; ++i) y[i] = yt[i]; /* FSAL stage 7 is the 5th-order solution */
+            for (i = 0; i < 5; ++i) {
+                y[i] = yt[i]; /* FSAL: stage 7 is the 5th-order solution ... */
+                k[0][i] = k[6][i]; /* ... and its derivative starts the next step */
+            }
+            have_first = 1;
             t = last ? t_end : t + h;
         }
-        h *= fmin(5.0, fmax(0.2, 0.9 * pow(err > 0 ? err : 1e-10, -0.2)));
+        /* a step shortened only to land on t_end does not shrink the controller's size */
+        h = (last && err <= 1.0 ? fmax(h, proposed) : h) * fmin(5.0, fmax(0.2, 0.9 * pow(err > 0 ? err : 1e-10, -0.2)));
+        *h_next = h;
         if (h < 1e-14 * fmax(1.0, fabs(t_end)) || ++steps > 10000000) return -1;
     }
     return 0;
@@ -174,7 +183,7 @@ static int integrate_piece(const SwimmerData *d, double t, double t_end, double 
 
 int swimmer_step(SwimmerData *d, double h, swimmer_logger log, void *env)
 {
-    double y[5], t = d->time, t_end = d->time + h;
+    double y[5], t = d->time, t_end = d->time + h, h_next = d->step_size;
     int i;
     if (!isfinite(d->alpha1_dot) || !isfinite(d->alpha2_dot)) {
         if (log) log(env, 1, "Input alpha1_dot or alpha2_dot is not finite; the step was rejected and the state kept");
@@ -192,7 +201,7 @@ int swimmer_step(SwimmerData *d, double h, swimmer_logger log, void *env)
             const double next = (floor(t / q + 1e-9) + 1.0) * q;
             if (next < t_end - 1e-12 * fmax(1.0, fabs(t_end))) piece = next;
         }
-        if (integrate_piece(d, t, piece, y) != 0) {
+        if (integrate_piece(d, t, piece, y, &h_next) != 0) {
             if (log) log(env, 1, "Integration failed (singular shape or step-size underflow); state kept");
             return -1;
         }
@@ -211,6 +220,7 @@ int swimmer_step(SwimmerData *d, double h, swimmer_logger log, void *env)
         }
     memcpy(d->state, y, sizeof y);
     d->time = t_end;
+    d->step_size = h_next;
     return 0;
 }
 

@@ -20,6 +20,7 @@ typedef struct {
     /* continuous state [alpha1, alpha2, x, y, theta] at time */
     double time;
     double state[5];
+    double step_size; /* the integrator's step-size controller, carried between doSteps */
 } SwimmerData;
 
 /* Set parameter and input defaults (from the variable table). */

@@ -169,6 +169,18 @@ static int misuse(const char *guid)
     F.SetReal(c, avr, 1, one);
     F.EnterInitializationMode(c);
     bad += expect(F.ExitInitializationMode(c) == fmi2Error, "aspect ratio <= 1");
+    F.Reset(c);
+    F.SetReal(c, lvr, 1, nan_);
+    F.EnterInitializationMode(c);
+    bad += expect(F.ExitInitializationMode(c) == fmi2Error, "NaN parameter");
+    F.Reset(c);
+    {
+        const fmi2ValueReference rvr[1] = {VR_REGIME};
+        const fmi2Integer three[1] = {3};
+        F.SetInteger(c, rvr, 1, three);
+    }
+    F.EnterInitializationMode(c);
+    bad += expect(F.ExitInitializationMode(c) == fmi2Error, "unknown regime");
     F.FreeInstance(c);
     c = purcell(guid, 1);
     if (!c) return 1;
