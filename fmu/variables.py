@@ -21,10 +21,6 @@ class Variable:
     minimum: float | None = None
     maximum: float | None = None
 
-    @property
-    def field(self) -> str:
-        return self.name
-
 
 def _p(name, start, unit, description, type_="Real", minimum=None, maximum=None):
     return Variable(name, type_, "parameter", start, unit, description, minimum, maximum)
@@ -264,10 +260,9 @@ def model_description_fmi3(guid_text: str, documentation: str) -> str:
             else (' initial="calculated"' if v.causality == "output" else "")
         )
         tag = "Float64" if v.type == "Real" else "Int32"
-        var = "" if v.causality != "input" else ""
         out.append(
             f'    <{tag} name="{v.name}" valueReference="{value_reference(v)}" description="{escape(v.description)}" '
-            f'causality="{v.causality}" variability="{variability}"{initial} {_attrs(v)}{var}/>'
+            f'causality="{v.causality}" variability="{variability}"{initial} {_attrs(v)}/>'
         )
     out.append("  </ModelVariables>")
     out.append("  <ModelStructure>")
