@@ -24,7 +24,8 @@ onsuccess:
         "\nswimgeom: done. Paper: results/paper/paper.pdf; figures: results/figures/; "
         "FMUs: results/fmu/ (import checks in results/fmu/checks.json); "
         "checksums: results/MANIFEST.sha256.\n"
-        "HTML report: uv run snakemake --report results/report.html\n"
+        "HTML report: results/report.html, written by `uv run snakemake --report "
+        "results/report.html` (the README's first command runs it next).\n"
     )
 
 
