@@ -15,6 +15,7 @@ from . import cache
 from .parameters import SYMBOL_MEANING
 
 N_BASE = 11  # D, N_A (6), N_M (4)
+N_CONNECTION = 7  # D, N_A: all that A itself needs
 
 
 def c_prefix(derivation) -> str:
@@ -75,9 +76,9 @@ typedef struct {{
 {fields}
 }} {ptype};
 
-/* Closed-form pieces: out = [D, N_A[6], N_M[4]] with A = N_A / D, M = N_M / D. */
-void {prefix}_base(const {ptype} *p, double alpha1, double alpha2, double out[{N_BASE}]);
-/* The base pieces followed by their derivatives w.r.t. alpha1 and alpha2. */
+/* Closed-form pieces of A alone: out = [D, N_A[6]] with A = N_A / D. */
+void {prefix}_base(const {ptype} *p, double alpha1, double alpha2, double out[{N_CONNECTION}]);
+/* [D, N_A[6], N_M[4]] (M = N_M / D) followed by their derivatives w.r.t. alpha1 and alpha2. */
 void {prefix}_pieces(const {ptype} *p, double alpha1, double alpha2, double out[{3 * N_BASE}]);
 /* A(alpha). Returns 0, or -1 (A untouched) where the connection is singular or not finite. */
 int {prefix}_connection(const {ptype} *p, double alpha1, double alpha2, double A[6]);
@@ -88,7 +89,9 @@ int {prefix}_geometry(const {ptype} *p, double alpha1, double alpha2,
 #endif
 """
     pieces = derivation.closed_form.pieces()
-    base_fn = _c_function(f"{prefix}_base", sig % N_BASE, pieces[:N_BASE], params, derivation.shape)
+    base_fn = _c_function(
+        f"{prefix}_base", sig % N_CONNECTION, pieces[:N_CONNECTION], params, derivation.shape
+    )
     all_fn = _c_function(f"{prefix}_pieces", sig % (3 * N_BASE), pieces, params, derivation.shape)
     source = f"""{banner}#include <math.h>
 #ifndef M_PI
@@ -103,7 +106,7 @@ int {prefix}_geometry(const {ptype} *p, double alpha1, double alpha2,
 
 int {prefix}_connection(const {ptype} *p, double alpha1, double alpha2, double A[6])
 {{
-    double q[{N_BASE}];
+    double q[{N_CONNECTION}];
     int i;
     {prefix}_base(p, alpha1, alpha2, q);
     if (q[0] == 0.0 || !isfinite(q[0])) return -1;

@@ -35,7 +35,9 @@ computed for the default swimmer (drag ratio 2, aspect ratio 10) and scaled with
 (a, a) &rarr; (a, -a) &rarr; (-a, -a) &rarr; (-a, a), each edge a quarter period; the ellipse is
 alpha1 = A1 cos(2 pi t/T), alpha2 = A2 cos(2 pi t/T - phase). With gait 0 the shape follows the
 inputs alpha1_dot, alpha2_dot from alpha1_start, alpha2_start.</li>
-<li>Integration: adaptive Dormand&ndash;Prince 5(4) inside each doStep, landing exactly on every
+<li>Integration: over a step the shape is a known function of time (built-in gait, or linear
+in the inputs), so the pose is advanced by an adaptive sixth-order Magnus method with exact
+SE(2) exponentials (embedded fourth-order error estimate), landing exactly on every
 communication point and on the square's corners; parameter <code>tolerance</code>.</li>
 <li>Invalid parameters, non-finite inputs and illegal call sequences log a message naming the
 problem and return an error status; the model state is left unchanged.</li>

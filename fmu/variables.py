@@ -91,7 +91,7 @@ VARIABLES: tuple[Variable, ...] = (
         "tolerance",
         1e-10,
         "",
-        "local error tolerance of the adaptive Dormand-Prince integrator inside doStep",
+        "local error tolerance of the adaptive sixth-order Magnus (SE(2)) integrator inside doStep",
     ),
     Variable("alpha1_dot", "Real", "input", 0.0, "rad/s", "shape velocity of joint 1 (gait 0)"),
     Variable("alpha2_dot", "Real", "input", 0.0, "rad/s", "shape velocity of joint 2 (gait 0)"),

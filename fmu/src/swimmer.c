@@ -1,6 +1,6 @@
 /* The three-link swimmer model behind the FMU (see swimmer.h). Physics comes from the C code
  * SymPy generated (swimgeom_low_re.c, swimgeom_high_re.c) and the optimized-frame tables the
- * model stage wrote (beta_tables.c); this file adds gaits, the ODE and its integrator. */
+ * model stage wrote (beta_tables.h); this file adds gaits and the SE(2) integrator. */
 #include "swimmer.h"
 
 #include <math.h>
@@ -98,19 +98,14 @@ static int connection(const SwimmerData *d, const double r[2], double A[6])
     }
 }
 
-/* dy/dt at (t, y); also the body velocity xi. Returns -1 where A is singular or not finite. */
-static int rhs(const SwimmerData *d, double t, const double y[5], double dy[5], double xi[3])
+/* Body velocity xi = -A(alpha) alpha_dot at (t, y). Returns -1 where A is singular or not finite. */
+static int xi_at(const SwimmerData *d, double t, const double y[5], double xi[3])
 {
     double r[2], rdot[2], A[6];
     int i;
     shape_at(d, t, y, r, rdot);
     if (connection(d, r, A) != 0) return -1;
     for (i = 0; i < 3; ++i) xi[i] = -(A[2 * i] * rdot[0] + A[2 * i + 1] * rdot[1]);
-    dy[0] = rdot[0];
-    dy[1] = rdot[1];
-    dy[2] = cos(y[4]) * xi[0] - sin(y[4]) * xi[1];
-    dy[3] = sin(y[4]) * xi[0] + cos(y[4]) * xi[1];
-    dy[4] = xi[2];
     return 0;
 }
 
@@ -120,7 +115,7 @@ void swimmer_initialize(SwimmerData *d, double start_time)
     const double y0[5] = {d->alpha1_start, d->alpha2_start, 0, 0, 0};
     d->time = start_time;
     d->step_size = 0.0;
-    shape_at(d, 0.0, y0, r, rdot);
+    shape_at(d, start_time, y0, r, rdot); /* built-in gaits are functions of the FMU time */
     d->state[0] = r[0];
     d->state[1] = r[1];
     d->state[2] = d->x_start;
@@ -128,56 +123,95 @@ void swimmer_initialize(SwimmerData *d, double start_time)
     d->state[4] = d->theta_start;
 }
 
-/* Dormand–Prince 5(4) over [t, t_end] with a smooth right-hand side (no gait corner inside).
- * *h_next carries the controller's step size between calls (0: start afresh); FSAL reuses the
- * last stage of an accepted step as the first of the next. */
+/* Body velocity at time tau of a piece that starts at (t0, y0): built-in gaits are functions of
+ * time; with external inputs the shape moves linearly, alpha = alpha(t0) + alpha_dot (tau - t0). */
+static int body_velocity(const SwimmerData *d, double tau, double t0, const double y0[5], double xi[3])
+{
+    double y[5];
+    memcpy(y, y0, sizeof y);
+    y[0] += d->alpha1_dot * (tau - t0);
+    y[1] += d->alpha2_dot * (tau - t0);
+    return xi_at(d, tau, y, xi);
+}
+
+/* se(2) bracket with the sign for right action (g' = g xi): Magnus formulas for Y' = A Y carry
+ * over with every commutator reversed. */
+static void rbracket(const double a[3], const double b[3], double out[3])
+{
+    out[0] = a[2] * b[1] - b[2] * a[1];
+    out[1] = -a[2] * b[0] + b[2] * a[0];
+    out[2] = 0.0;
+}
+
+/* g <- g exp(w), exactly. */
+static void compose_exp(double g[3], const double w[3])
+{
+    const double th = w[2];
+    double a, b, dx, dy;
+    if (fabs(th) < 1e-6) {
+        a = 1 - th * th / 6;
+        b = th / 2 - th * th * th / 24;
+    } else {
+        a = sin(th) / th;
+        b = (1 - cos(th)) / th;
+    }
+    dx = a * w[0] - b * w[1];
+    dy = b * w[0] + a * w[1];
+    g[0] += cos(g[2]) * dx - sin(g[2]) * dy;
+    g[1] += sin(g[2]) * dx + cos(g[2]) * dy;
+    g[2] += th;
+}
+
+/* Pose over [t, t_end] (no gait corner inside) by the sixth-order Magnus method on three
+ * Gauss-Legendre nodes (Blanes, Casas & Ros 2000) with its embedded fourth-order truncation
+ * as error estimate: three connection evaluations per step, exact SE(2) exponential. The
+ * shape needs no integration: it is a known function of time over the piece.
+ * *h_next carries the step-size controller between calls (0: start afresh). */
 static int integrate_piece(const SwimmerData *d, double t, double t_end, double y[5], double *h_next)
 {
-    static const double c[7] = {0, 1.0 / 5, 3.0 / 10, 4.0 / 5, 8.0 / 9, 1, 1};
-    static const double a[7][6] = {
-        {0},
-        {1.0 / 5},
-        {3.0 / 40, 9.0 / 40},
-        {44.0 / 45, -56.0 / 15, 32.0 / 9},
-        {19372.0 / 6561, -25360.0 / 2187, 64448.0 / 6561, -212.0 / 729},
-        {9017.0 / 3168, -355.0 / 33, 46732.0 / 5247, 49.0 / 176, -5103.0 / 18656},
-        {35.0 / 384, 0, 500.0 / 1113, 125.0 / 192, -2187.0 / 6784, 11.0 / 84}};
-    static const double e[7] = {71.0 / 57600, 0, -71.0 / 16695, 71.0 / 1920, -17253.0 / 339200, 22.0 / 525, -1.0 / 40};
-    double h = *h_next > 0 ? *h_next : fmin(t_end - t, d->gait_period / 16.0), k[7][5], xi[3];
-    int steps = 0, have_first = 0;
-    if (t_end - t <= 0) return 0;
+    static const double c[3] = {0.5 - 0.3872983346207417, 0.5, 0.5 + 0.3872983346207417}; /* sqrt(15)/10 */
+    const double t0 = t;
+    double y0[5], h = *h_next > 0 ? *h_next : fmin(t_end - t, d->gait_period / 16.0);
+    int steps = 0, i;
+    memcpy(y0, y, sizeof y0);
     while (t < t_end) {
-        double yt[5], err = 0.0, proposed = h;
-        int s, i, j;
+        double x[3][3], a1[3], a2[3], a3[3], c1[3], c2[3], u[3], v[3], w6[3], w4[3], err = 0.0;
+        const double proposed = h;
         const int last = (t + h >= t_end);
         if (last) h = t_end - t;
-        for (s = 0; s < 7; ++s) {
-            if (s == 0 && have_first) continue; /* k[0] = f(t, y) from the previous step */
-            for (i = 0; i < 5; ++i) {
-                yt[i] = y[i];
-                for (j = 0; j < s; ++j) yt[i] += h * a[s][j] * k[j][i];
-            }
-            if (rhs(d, t + c[s] * h, yt, k[s], xi) != 0) return -1;
+        for (i = 0; i < 3; ++i)
+            if (body_velocity(d, t + c[i] * h, t0, y0, x[i]) != 0) return -1;
+        for (i = 0; i < 3; ++i) {
+            a1[i] = h * x[1][i];
+            a2[i] = 1.2909944487358056 * h * (x[2][i] - x[0][i]); /* sqrt(15)/3 */
+            a3[i] = 10.0 / 3.0 * h * (x[2][i] - 2.0 * x[1][i] + x[0][i]);
         }
-        for (i = 0; i < 5; ++i) {
-            double ei = 0.0;
-            for (s = 0; s < 7; ++s) ei += h * e[s] * k[s][i];
-            err = fmax(err, fabs(ei) / (d->tolerance * (1.0 + fabs(yt[i]))));
+        rbracket(a1, a2, c1);
+        for (i = 0; i < 3; ++i) u[i] = 2.0 * a3[i] + c1[i];
+        rbracket(a1, u, c2);
+        for (i = 0; i < 3; ++i) {
+            c2[i] *= -1.0 / 60.0;
+            u[i] = -20.0 * a1[i] - a3[i] + c1[i];
+            v[i] = a2[i] + c2[i];
+        }
+        rbracket(u, v, w6);
+        for (i = 0; i < 3; ++i) {
+            w4[i] = a1[i] + a3[i] / 12.0 - c1[i] / 12.0; /* the 4th-order truncation */
+            w6[i] = a1[i] + a3[i] / 12.0 + w6[i] / 240.0;
+            err = fmax(err, fabs(w6[i] - w4[i]) / (d->tolerance * (1.0 + fabs(y[2 + i]))));
         }
         if (!isfinite(err)) return -1;
         if (err <= 1.0) {
-            for (i = 0; i < 5; ++i) {
-                y[i] = yt[i]; /* FSAL: stage 7 is the 5th-order solution ... */
-                k[0][i] = k[6][i]; /* ... and its derivative starts the next step */
-            }
-            have_first = 1;
+            compose_exp(y + 2, w6);
             t = last ? t_end : t + h;
         }
         /* a step shortened only to land on t_end does not shrink the controller's size */
-        h = (last && err <= 1.0 ? fmax(h, proposed) : h) * fmin(5.0, fmax(0.2, 0.9 * pow(err > 0 ? err : 1e-10, -0.2)));
+        h = (last && err <= 1.0 ? fmax(h, proposed) : h) * fmin(4.0, fmax(0.2, 0.9 * pow(err > 1e-30 ? err : 1e-30, -0.2)));
         *h_next = h;
         if (h < 1e-14 * fmax(1.0, fabs(t_end)) || ++steps > 10000000) return -1;
     }
+    y[0] = y0[0] + d->alpha1_dot * (t_end - t0);
+    y[1] = y0[1] + d->alpha2_dot * (t_end - t0);
     return 0;
 }
 
@@ -226,9 +260,9 @@ int swimmer_step(SwimmerData *d, double h, swimmer_logger log, void *env)
 
 int swimmer_outputs(const SwimmerData *d, double xi[3], double opt[3])
 {
-    double dy[5], beta[3];
+    double beta[3];
     const int table = d->regime == 1 ? 0 : (d->added_mass == 1 ? 1 : 2);
-    int i, ok = rhs(d, d->time, d->state, dy, xi);
+    int i, ok = xi_at(d, d->time, d->state, xi);
     if (ok != 0) xi[0] = xi[1] = xi[2] = NAN;
     if (beta_table_eval(table, d->state[0], d->state[1], beta) != 0) {
         opt[0] = opt[1] = opt[2] = NAN;
