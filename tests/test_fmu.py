@@ -312,3 +312,53 @@ def test_win64_dll_under_wine(built, tmp_path):
     )
     x, y, theta = (float(v) for v in out.stdout.split()[-3:])
     np.testing.assert_allclose([x, y, theta], python_displacement("low_re"), atol=1e-8)
+
+
+def test_ellipse_gait_matches_python(built):
+    a1, a2, phase = 0.9, 0.6, -np.pi / 2
+    r = fmpy.simulate_fmu(
+        str(built["fmi2"]),
+        start_values={
+            "regime": 2,
+            "gait": 2,
+            "ellipse_amplitude1": a1,
+            "ellipse_amplitude2": a2,
+            "ellipse_phase": phase,
+        },
+        stop_time=1.0,
+        step_size=0.01,
+        output_interval=0.01,
+        fmi_type="CoSimulation",
+    )
+    # α1 = A1 cos 2πt, α2 = A2 cos(2πt − φ) = A2 (cos φ cos 2πt + sin φ sin 2πt)
+    stroke = strokes.Fourier([0.0, 0.0], [[a1, a2 * np.cos(phase)]], [[0.0, a2 * np.sin(phase)]])
+    ref = gait.integrate(
+        gait.original_frame(derive("high_re").numeric()), stroke, tol=1e-12
+    ).displacement
+    np.testing.assert_allclose([r["x"][-1], r["y"][-1], r["theta"][-1]], ref, atol=1e-8)
+    assert abs(ref[0]) > 1e-3  # the clockwise ellipse swims forward
+
+
+def test_linux_binary_needs_only_libc_and_libm(built, tmp_path):
+    require("readelf")
+    fmu = _unzip_binary(built, tmp_path)
+    out = subprocess.run(
+        ["readelf", "-d", str(fmu / "binaries/linux64/ThreeLinkSwimmer.so")],
+        capture_output=True,
+        text=True,
+        check=True,
+    ).stdout
+    needed = set(re.findall(r"Shared library: \[([^\]]+)\]", out))
+    assert needed <= {"libc.so.6", "libm.so.6"}, needed
+    symbols = subprocess.run(
+        ["readelf", "--dyn-syms", "-W", str(fmu / "binaries/linux64/ThreeLinkSwimmer.so")],
+        capture_output=True,
+        text=True,
+        check=True,
+    ).stdout
+    exported = {
+        line.split()[-1]
+        for line in symbols.splitlines()
+        if " GLOBAL " in line and " DEFAULT " in line and "UND" not in line
+    }
+    assert exported and all(name.startswith("fmi2") for name in exported), sorted(exported)[:10]
