@@ -362,3 +362,32 @@ def test_linux_binary_needs_only_libc_and_libm(built, tmp_path):
         if " GLOBAL " in line and " DEFAULT " in line and "UND" not in line
     }
     assert exported and all(name.startswith("fmi2") for name in exported), sorted(exported)[:10]
+
+
+def test_fmi3_rejects_misuse(built):
+    from fmpy import extract, read_model_description
+    from fmpy.fmi3 import FMU3Slave
+
+    md = read_model_description(str(built["fmi3"]))
+    s = FMU3Slave(
+        guid=md.guid,
+        unzipDirectory=extract(str(built["fmi3"])),
+        modelIdentifier="ThreeLinkSwimmer",
+        instanceName="s",
+    )
+    s.instantiate()
+    with pytest.raises(Exception):
+        s.doStep(currentCommunicationPoint=0.0, communicationStepSize=0.01)  # before initialization
+    s.reset()
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    s.setFloat64([vr["length"]], [-1.0])
+    s.enterInitializationMode(startTime=0.0)
+    with pytest.raises(Exception):
+        s.exitInitializationMode()  # length ≤ 0
+    s.reset()
+    s.enterInitializationMode(startTime=0.0)
+    s.exitInitializationMode()
+    with pytest.raises(Exception):
+        s.setFloat64([vr["alpha1_dot"]], [float("nan")])
+    assert s.getFloat64([vr["x"]]) == [0.0]
+    s.freeInstance()
