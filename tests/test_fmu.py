@@ -366,6 +366,7 @@ def test_linux_binary_needs_only_libc_and_libm(built, tmp_path):
 
 def test_fmi3_rejects_misuse(built):
     from fmpy import extract, read_model_description
+    from fmpy.fmi1 import FMICallException
     from fmpy.fmi3 import FMU3Slave
 
     md = read_model_description(str(built["fmi3"]))
@@ -376,18 +377,18 @@ def test_fmi3_rejects_misuse(built):
         instanceName="s",
     )
     s.instantiate()
-    with pytest.raises(Exception):
+    with pytest.raises(FMICallException):
         s.doStep(currentCommunicationPoint=0.0, communicationStepSize=0.01)  # before initialization
     s.reset()
     vr = {v.name: v.valueReference for v in md.modelVariables}
     s.setFloat64([vr["length"]], [-1.0])
     s.enterInitializationMode(startTime=0.0)
-    with pytest.raises(Exception):
+    with pytest.raises(FMICallException):
         s.exitInitializationMode()  # length ≤ 0
     s.reset()
     s.enterInitializationMode(startTime=0.0)
     s.exitInitializationMode()
-    with pytest.raises(Exception):
+    with pytest.raises(FMICallException):
         s.setFloat64([vr["alpha1_dot"]], [float("nan")])
     assert s.getFloat64([vr["x"]]) == [0.0]
     s.freeInstance()
