@@ -8,7 +8,7 @@ from pathlib import Path
 import sympy as sp
 
 from .codegen import c_prefix, generate_c
-from .parameters import DETERMINES, PARAMETERS, REGIMES, STRUCTURAL, ParameterError, resolve
+from .parameters import DETERMINES, PARAMETERS, REGIMES, ParameterError
 from .swimmer import COLUMNS, ROWS, derive, entry_index
 
 FORMATS = {
@@ -42,18 +42,14 @@ def _angle(text: str) -> float:
 
 def inspect(args: argparse.Namespace) -> int:
     params = parse_params(args.param)
-    resolve(args.regime, **params)  # every name and value checked before any work
-    d = derive(
-        args.regime, **{k: v for k, v in params.items() if k in STRUCTURAL.get(args.regime, ())}
-    )
-    numeric = {k: v for k, v in params.items() if k not in STRUCTURAL[args.regime]}
+    d = derive(args.regime, **params)  # validates every name and value first
     if args.at is not None:
-        a = d.numeric(**numeric).connection(*args.at)
+        a = d.numeric().connection(*args.at)
         print(json.dumps({"A": (a + 0.0).tolist()}))  # + 0.0: no "-0.0"
         return 0
     # substitute only the symbols the given parameters determine; the rest stay symbolic
     given = {n for name in params for n in DETERMINES[name]}
-    values = {s: v for s, v in d.parameter_values(**numeric).items() if s.name in given}
+    values = {s: v for s, v in d.parameter_values().items() if s.name in given}
     show = FORMATS[args.format]
     entries = (
         [entry_index(args.entry)] if args.entry else [(i, j) for i in range(3) for j in range(2)]

@@ -21,11 +21,8 @@ N_CONNECTION = 7  # D, N_A: all that A itself needs
 def c_prefix(derivation) -> str:
     """swimgeom_<regime> for the default variants, with the variant appended otherwise."""
     default = {"drag_model": "rft", "added_mass": "ideal_fluid"}
-    parts = [derivation.regime]
-    for name, value in derivation.variant.items():
-        value = "ideal_fluid" if value in ("paper", "potential_flow") else value
-        if default[name] != value:
-            parts.append(value)
+    inputs = derivation.cache_inputs
+    parts = [inputs.pop("regime")] + [v for k, v in inputs.items() if v != default[k]]
     return "swimgeom_" + "_".join(parts)
 
 

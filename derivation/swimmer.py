@@ -66,10 +66,7 @@ class SwimmerDerivation:
     @property
     def cache_inputs(self) -> dict[str, str]:
         """What identifies this derivation in the disk cache (with the source fingerprint)."""
-        return {
-            "regime": self.regime,
-            **{k: _structure(self.regime, v) for k, v in self.variant.items()},
-        }
+        return _cache_inputs(self.regime, self.variant)
 
     @property
     def symbols(self) -> dict[str, sp.Symbol]:
@@ -122,6 +119,10 @@ def _structure(regime: str, value: str) -> str:
     return "ideal_fluid" if regime == "high_re" and value in ("paper", "potential_flow") else value
 
 
+def _cache_inputs(regime: str, variant: dict[str, str]) -> dict[str, str]:
+    return {"regime": regime, **{k: _structure(regime, v) for k, v in variant.items()}}
+
+
 def derive(regime: str, **options: Any) -> SwimmerDerivation:
     """Derive (or load from cache) the closed-form connection of a regime.
 
@@ -130,9 +131,8 @@ def derive(regime: str, **options: Any) -> SwimmerDerivation:
     """
     params = resolve(regime, **options)
     variant = {name: params[name] for name in STRUCTURAL[regime]}
-    structure = {name: _structure(regime, v) for name, v in variant.items()}
-    inputs = {"regime": regime, **structure}
-    name = "-".join([regime, *structure.values()])
+    inputs = _cache_inputs(regime, variant)
+    name = "-".join(inputs.values())
     cached = cache.load(name, inputs)
     if cached is None:
         poses, jac = three_link_chain()

@@ -28,6 +28,7 @@ HEADERS = Path(fmpy.__file__).parent / "c-code"
 GENERATED = ("swimgeom_low_re.c", "swimgeom_low_re.h", "swimgeom_high_re.c", "swimgeom_high_re.h")
 CFLAGS = ["-std=c99", "-O2", "-Wall", "-Wextra", "-Werror", "-fvisibility=hidden"]
 MINGW = "x86_64-w64-mingw32-gcc"
+DESCRIPTION = "Three-link swimmer (Hatton & Choset)"
 TABLE_CASES = (("low_re", {}), ("high_re", {}), ("high_re", {"added_mass": "potential_flow"}))
 
 
@@ -102,36 +103,27 @@ def build(
             root = Path(tmp)
             src = root / "sources"
             src.mkdir()
-            for s in (
-                "instance.c",
-                "instance.h",
-                "swimmer.c",
-                "swimmer.h",
-                "beta_table.c",
-                f"fmi{fmi}.c",
-            ):
-                shutil.copy2(SRC / s, src / s)
+            for s in [*_sources(fmi), "instance.h", "swimmer.h"]:
+                if s not in generated:
+                    shutil.copy2(SRC / s, src / s)
             for n, text in generated.items():
                 (src / n).write_text(text)
             (src / "beta_tables.h").write_text(beta)
             (src / "config.h").write_text(variables.config_h(token))
             if fmi == 2:
-                md = variables.model_description_fmi2(
-                    token, "Three-link swimmer (Hatton & Choset)", _sources(2)
-                )
+                md = variables.model_description_fmi2(token, DESCRIPTION, _sources(2))
             else:
-                md = variables.model_description_fmi3(token, "Three-link swimmer (Hatton & Choset)")
+                md = variables.model_description_fmi3(token, DESCRIPTION)
                 (src / "buildDescription.xml").write_text(
                     variables.build_description_fmi3(_sources(3))
                 )
             (root / "modelDescription.xml").write_text(md)
             (root / "documentation").mkdir()
             (root / "documentation" / "index.html").write_text(docs)
-            ext = ".so"
             compile_binary(
                 src,
                 fmi,
-                root / "binaries" / plat_linux / f"ThreeLinkSwimmer{ext}",
+                root / "binaries" / plat_linux / "ThreeLinkSwimmer.so",
                 "cc",
                 ("-fPIC",),
             )

@@ -36,8 +36,4 @@ for path in inp.strokes:
         },
         **data["comparison"],
     }
-out["purcell"] = {
-    case: json.loads(Path(p).read_text())["peak_dx"]
-    for case, p in zip(out["cases"], inp.summaries, strict=True)
-}
 Path(snakemake.output[0]).write_text(json.dumps(out, indent=2, sort_keys=True) + "\n")
