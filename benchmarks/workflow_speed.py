@@ -54,7 +54,8 @@ def main() -> None:
         cold, _ = timed(run, clone, env)
         jobs = job_seconds(clone)
         noop, _ = timed(run, clone, env)
-        imp, _ = timed(["uv", "run", "--frozen", "python", "-c", "import snakemake.api"], clone, env)
+        bare = ["uv", "run", "--frozen", "python", "-c", "import snakemake.api"]
+        imp, _ = timed(bare, clone, env)
         config = clone / "config" / "config.yaml"
         text = config.read_text()
         if "order: 4 " not in text:
@@ -68,7 +69,10 @@ def main() -> None:
     serial = sum(jobs.values())
     print(f"dependency install (uv sync, excluded): {install:.1f} s")
     print(f"cold end-to-end: {cold:.1f} s  (aim ≤ 60 s)")
-    print(f"  baseline, sum of {len(jobs)} job times (one core): {serial:.1f} s → ×{serial / cold:.2f}")
+    print(
+        f"  baseline, sum of {len(jobs)} job times (one core): {serial:.1f} s"
+        f" → ×{serial / cold:.2f} from running jobs in parallel"
+    )
     for name, s in sorted(jobs.items(), key=lambda kv: -kv[1])[:6]:
         print(f"  {s:6.2f} s  {name}")
     print(f"no-op rerun: {noop:.2f} s  (aim ≤ 3 s)")
