@@ -49,7 +49,7 @@ def main() -> None:
         subprocess.run(["git", "clone", "-q", str(REPO), str(clone)], check=True)
         env = {k: v for k, v in os.environ.items() if k != "VIRTUAL_ENV"}
         env["SWIMGEOM_CACHE"] = str(clone / "results" / "cache" / "derivation")
-        install, _ = timed(["uv", "sync", "--frozen", "-q"], clone, env)
+        install, _ = timed(["uv", "sync", "--frozen", "--compile-bytecode", "-q"], clone, env)
         run = ["uv", "run", "--frozen", "snakemake", "--cores", "all", "-q"]
         cold, _ = timed(run, clone, env)
         jobs = job_seconds(clone)
