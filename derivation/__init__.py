@@ -4,10 +4,23 @@
 >>> d = derive("low_re")               # closed-form A(r), ξ = −A ṙ, cached on disk
 >>> d.local_connection                  # sympy Matrix 3×2 (rows x, y, θ; columns α1, α2)
 >>> d.numeric(drag_ratio=3).connection(0.3, -0.2)
+>>> from swimgeom.derivation.numeric import numeric_swimmer   # the same, without SymPy
+>>> numeric_swimmer("low_re", drag_ratio=3).connection(0.3, -0.2)
 """
 
 from .parameters import PARAMETERS, REGIMES, ParameterError
-from .swimmer import ALPHA, COLUMNS, ROWS, SwimmerDerivation, derive
+
+_SYMBOLIC = ("ALPHA", "COLUMNS", "ROWS", "SwimmerDerivation", "derive")
+
+
+def __getattr__(name: str):
+    """The symbolic API on first use, so numeric work (``.numeric``) never imports SymPy."""
+    if name in _SYMBOLIC:
+        from . import swimmer
+
+        return getattr(swimmer, name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
 
 __all__ = [
     "ALPHA",

@@ -1,4 +1,5 @@
-"""On-disk cache of symbolic derivations, keyed by inputs and by the derivation source code.
+"""On-disk cache of symbolic derivations and the code generated from them, keyed by inputs and
+by the derivation source code (no SymPy import: numeric work reads generated code from here).
 
 Location: ``$SWIMGEOM_CACHE`` if set, else ``results/cache/derivation`` under the working
 directory. A key changes whenever the regime, a structural option, the SymPy version or any
@@ -10,10 +11,9 @@ import json
 import os
 import pickle
 import sys
+from importlib.metadata import version
 from pathlib import Path
 from typing import Any
-
-import sympy as sp
 
 _SOURCE_DIR = Path(__file__).parent
 
@@ -32,7 +32,8 @@ def source_fingerprint() -> str:
 
 def key(inputs: dict[str, Any]) -> str:
     blob = json.dumps(
-        {"inputs": inputs, "sympy": sp.__version__, "source": source_fingerprint()}, sort_keys=True
+        {"inputs": inputs, "sympy": version("sympy"), "source": source_fingerprint()},
+        sort_keys=True,
     )
     return hashlib.sha256(blob.encode()).hexdigest()[:20]
 

@@ -1,23 +1,29 @@
-"""`swimgeom inspect` and `swimgeom codegen`: look at and export the derived expressions."""
+"""`swimgeom inspect` and `swimgeom codegen`: look at and export the derived expressions.
+
+SymPy is imported by the commands, not here: the other subcommands never load it.
+"""
 
 import argparse
 import json
 import math
 from pathlib import Path
 
-import sympy as sp
-
-from .codegen import c_prefix, generate_c
 from .parameters import DETERMINES, PARAMETERS, REGIMES, ParameterError
-from .swimmer import COLUMNS, ROWS, derive, entry_index
 
-FORMATS = {
-    "pretty": lambda e: sp.pretty(e, use_unicode=True),
-    "latex": sp.latex,
-    "srepr": sp.srepr,
-    "c": lambda e: sp.ccode(e, standard="c99"),
-    "python": sp.pycode,
-}
+FORMATS = ("c", "latex", "pretty", "python", "srepr")
+
+
+def printer(fmt: str):
+    """The SymPy printer of an --format choice."""
+    import sympy as sp
+
+    return {
+        "pretty": lambda e: sp.pretty(e, use_unicode=True),
+        "latex": sp.latex,
+        "srepr": sp.srepr,
+        "c": lambda e: sp.ccode(e, standard="c99"),
+        "python": sp.pycode,
+    }[fmt]
 
 
 def parse_params(items: list[str]) -> dict[str, str]:
@@ -41,6 +47,8 @@ def _angle(text: str) -> float:
 
 
 def inspect(args: argparse.Namespace) -> int:
+    from .swimmer import COLUMNS, ROWS, derive, entry_index
+
     params = parse_params(args.param)
     d = derive(args.regime, **params)  # validates every name and value first
     if args.at is not None:
@@ -50,7 +58,7 @@ def inspect(args: argparse.Namespace) -> int:
     # substitute only the symbols the given parameters determine; the rest stay symbolic
     given = {n for name in params for n in DETERMINES[name]}
     values = {s: v for s, v in d.parameter_values().items() if s.name in given}
-    show = FORMATS[args.format]
+    show = printer(args.format)
     entries = (
         [entry_index(args.entry)] if args.entry else [(i, j) for i in range(3) for j in range(2)]
     )
@@ -64,6 +72,10 @@ def inspect(args: argparse.Namespace) -> int:
 
 
 def codegen(args: argparse.Namespace) -> int:
+    from .codegen import c_prefix, generate_c
+    from .numeric import evaluator_source
+    from .swimmer import derive
+
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     for regime in args.regime or REGIMES:
@@ -72,7 +84,8 @@ def codegen(args: argparse.Namespace) -> int:
         prefix = c_prefix(d)
         (out / f"{prefix}.h").write_text(header)
         (out / f"{prefix}.c").write_text(source)
-        print(f"wrote {out / prefix}.h and .c")
+        (out / f"{prefix}.py").write_text(evaluator_source(regime, d.variant))
+        print(f"wrote {out / prefix}.h, .c and .py (numpy)")
     return 0
 
 
@@ -80,7 +93,7 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("inspect", help="show the local connection A(r) of a regime")
     p.add_argument("regime", help=f"one of {', '.join(REGIMES)}")
     p.add_argument("--entry", help="ROW,COL of A: 0-based or names (x|y|theta, alpha1|alpha2)")
-    p.add_argument("--format", choices=sorted(FORMATS), default="pretty")
+    p.add_argument("--format", choices=FORMATS, default="pretty")
     p.add_argument(
         "--param",
         action="append",
@@ -92,7 +105,7 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
         "--at", nargs=2, type=_angle, metavar=("ALPHA1", "ALPHA2"), help="print numeric A as JSON"
     )
     p.set_defaults(func=inspect)
-    c = sub.add_parser("codegen", help="write the generated C99 evaluators")
+    c = sub.add_parser("codegen", help="write the generated C99 and numpy evaluators")
     c.add_argument(
         "--out", default="results/codegen", help="output folder (default results/codegen)"
     )

@@ -1,16 +1,23 @@
-"""Vectorised numpy evaluation of a derivation with its parameters substituted.
+"""Vectorised numpy evaluation of a derivation through its generated numpy module.
 
-The generated numpy code evaluates the closed-form pieces — denominator D, connection numerators
-N_A, metric numerators N_M and their exact symbolic α-derivatives — in one CSE'd function, and
-assembles A = N_A/D, ∂A = (∂N_A − A ∂D)/D (likewise M, ∂M). Arrays broadcast: shapes
-``(...)`` in give ``(..., 3, 2)`` for A, ``(..., 2, 3, 2)`` for ∂A (axis −3 is ∂/∂α1, ∂/∂α2),
+The module (:func:`swimgeom.derivation.codegen.generate_numpy`) evaluates the closed-form
+pieces — denominator D, connection numerators N_A, metric numerators N_M and their exact
+symbolic α-derivatives — in CSE'd functions of the shape and the parameter values; this module
+assembles A = N_A/D, ∂A = (∂N_A − A ∂D)/D (likewise M, ∂M). Arrays broadcast: shapes ``(...)``
+in give ``(..., 3, 2)`` for A, ``(..., 2, 3, 2)`` for ∂A (axis −3 is ∂/∂α1, ∂/∂α2),
 ``(..., 2, 2)`` for M and ``(..., 2, 2, 2)`` for ∂M. Angles in radians.
+
+No SymPy is imported when the generated module is in the cache (see :mod:`.cache`), so a model
+process starts in numpy time; on a cache miss the derivation runs once and fills it.
 """
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
-import sympy as sp
+
+from . import cache
+from .parameters import STRUCTURAL, resolve, structure, symbol_values
 
 
 @dataclass(frozen=True)
@@ -23,9 +30,25 @@ class Geometry:
     dM: np.ndarray
 
 
-def closed_form_pieces(derivation, values: dict) -> list[sp.Expr]:
-    """[D, N_A (row-major), N_M, then ∂/∂α1 of all, then ∂/∂α2 of all], parameters substituted."""
-    return [sp.expand(e.xreplace(values)) for e in derivation.closed_form.pieces()]
+def evaluator_source(regime: str, variant: dict[str, str]) -> str:
+    """Source of the generated numpy module of a derivation (cached; derived on a miss)."""
+    inputs = {**structure(regime, variant), "artefact": "numpy"}
+    name = "-".join(inputs.values())
+    source = cache.load(name, inputs)
+    if source is None:
+        from .codegen import generate_numpy
+        from .swimmer import derive
+
+        source = generate_numpy(derive(regime, **variant))
+        cache.store(name, inputs, source)
+    return source
+
+
+def numeric_swimmer(regime: str, **params: Any) -> "NumericSwimmer":
+    """Numeric model of a regime for parameter values (defaults filled in, each validated)."""
+    given = resolve(regime, **params)
+    variant = {name: given[name] for name in STRUCTURAL[regime]}
+    return NumericSwimmer(regime, evaluator_source(regime, variant), symbol_values(regime, given))
 
 
 def _as_shapes(alpha1, alpha2) -> tuple[np.ndarray, np.ndarray]:
@@ -36,44 +59,39 @@ def _as_shapes(alpha1, alpha2) -> tuple[np.ndarray, np.ndarray]:
 
 
 class NumericSwimmer:
-    """Numeric A(r), M(r) and their derivatives for fixed parameter values."""
+    """Numeric A(r), M(r) and their derivatives for fixed parameter values.
 
-    def __init__(self, derivation, values: dict):
-        free = set().union(*(sp.sympify(v).free_symbols for v in values.values()))
-        if free:
-            raise ValueError(
-                f"parameter values must be numbers, got symbols {sorted(map(str, free))}"
-            )
-        self.derivation = derivation
-        self.values = values
-        pieces = closed_form_pieces(derivation, values)
-        missing = set().union(*(p.free_symbols for p in pieces)) - set(derivation.shape)
-        if missing:
-            raise ValueError(
-                f"unsubstituted symbols {sorted(map(str, missing))} in {derivation.regime}"
-            )
-        self._n = len(pieces) // 3
-        self._f = sp.lambdify(derivation.shape, pieces, modules="numpy", cse=True)
-        poses = [e.xreplace(values) for p in derivation.link_poses for e in p]
-        self._poses = sp.lambdify(derivation.shape, poses, modules="numpy")
+    ``values``: the derivation's symbol values by name (floats), e.g. {"L": 1/6, "k": 2, "r": 2}.
+    """
 
-    def _pieces(self, alpha1, alpha2) -> np.ndarray:
+    def __init__(self, regime: str, source: str, values: dict[str, float]):
+        namespace: dict[str, Any] = {}
+        exec(compile(source, f"<swimgeom generated numpy: {regime}>", "exec"), namespace)
+        if namespace["STRUCTURE"]["regime"] != regime:
+            raise ValueError(f"generated code is for {namespace['STRUCTURE']}, not {regime}")
+        self.regime = regime
+        self.structure = namespace["STRUCTURE"]
+        self.values = dict(values)
+        self._n = namespace["N_BASE"]
+        self._code = namespace
+
+    def _call(self, name: str, alpha1, alpha2) -> np.ndarray:
         a1, a2 = _as_shapes(alpha1, alpha2)
-        return np.stack([np.broadcast_to(v, a1.shape) for v in self._f(a1, a2)], axis=-1)
+        out = self._code[name](a1, a2, self.values)
+        return np.stack([np.broadcast_to(v, a1.shape) for v in out], axis=-1)
 
     def connection(self, alpha1, alpha2) -> np.ndarray:
         """A(r), shape (..., 3, 2); ξ = −A ṙ."""
-        p = self._pieces(alpha1, alpha2)
+        p = self._call("base", alpha1, alpha2)
         return p[..., 1:7].reshape(*p.shape[:-1], 3, 2) / p[..., :1, None]
 
     def metric(self, alpha1, alpha2) -> np.ndarray:
         """M(r), shape (..., 2, 2)."""
-        p = self._pieces(alpha1, alpha2)
-        return p[..., 7:11].reshape(*p.shape[:-1], 2, 2) / p[..., :1, None]
+        return self.geometry(alpha1, alpha2).M
 
     def geometry(self, alpha1, alpha2) -> Geometry:
         """A, M and their exact α-derivatives at once (one evaluation of the generated code)."""
-        p = self._pieces(alpha1, alpha2)
+        p = self._call("pieces", alpha1, alpha2)
         n, lead = self._n, p.shape[:-1]
         d = p[..., 0][..., None, None]
         a = p[..., 1:7].reshape(*lead, 3, 2) / d
@@ -88,9 +106,13 @@ class NumericSwimmer:
 
     def link_poses(self, alpha1, alpha2) -> np.ndarray:
         """(x, y, θ) of each link centre in the middle-link frame, shape (..., 3 links, 3)."""
-        a1, a2 = _as_shapes(alpha1, alpha2)
-        v = [np.broadcast_to(e, a1.shape) for e in self._poses(a1, a2)]
-        return np.stack(v, axis=-1).reshape(*a1.shape, 3, 3)
+        p = self._call("link_poses", alpha1, alpha2)
+        return p.reshape(*p.shape[:-1], 3, 3)
+
+    def omega(self, alpha1, alpha2) -> np.ndarray:
+        """Ω = Σ JᵢᵀTᵢJᵢ, shape (..., 5, 5): drag (low Re) or mass (high Re) matrix, (ξ, ṙ)."""
+        p = self._call("omega", alpha1, alpha2)
+        return p.reshape(*p.shape[:-1], 5, 5)
 
     def body_velocity(self, alpha1, alpha2, alpha1_dot, alpha2_dot) -> np.ndarray:
         """ξ = −A(r) ṙ, shape (..., 3): (ξx, ξy, ξθ) in the middle-link frame."""

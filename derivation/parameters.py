@@ -1,4 +1,5 @@
-"""User-facing parameters of both swimmers: defaults, units, validation, and their symbols.
+"""User-facing parameters of both swimmers: defaults, units, validation, and the values of the
+derivation's symbols they determine. Plain Python (no SymPy), so numeric work can start fast.
 
 Defaults (the paper's normalisation): total length 1 (three equal links, half-length L = 1/6),
 longitudinal drag 1 per unit length (k = 2 in the paper's eq. 3), drag ratio r = 2, aspect
@@ -7,10 +8,9 @@ printed in the paper.
 """
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
-
-import sympy as sp
 
 REGIMES = ("low_re", "high_re")
 
@@ -88,11 +88,8 @@ PARAMETERS: dict[str, dict[str, Parameter]] = {
 #: parameters that change the symbolic derivation itself (the rest are substituted numbers)
 STRUCTURAL = {"low_re": ("drag_model",), "high_re": ("added_mass",)}
 
-#: symbols of each regime's derivation, in a fixed order (this order is also the C struct order)
-SYMBOLS: dict[str, dict[str, sp.Symbol]] = {
-    "low_re": {n: sp.Symbol(n, positive=True) for n in ("L", "k", "r")},
-    "high_re": {n: sp.Symbol(n, positive=True) for n in ("L", "b", "rho", "rho_b", "kappa")},
-}
+#: names of each regime's derivation symbols, in a fixed order (also the C struct order)
+SYMBOL_NAMES = {"low_re": ("L", "k", "r"), "high_re": ("L", "b", "rho", "rho_b", "kappa")}
 SYMBOL_MEANING = {
     "L": "link half-length (= length/6)",
     "k": "drag constant of eq. 3 (longitudinal drag k/2 per unit length)",
@@ -148,30 +145,40 @@ def canonical(regime: str, **values: Any) -> dict[str, Any]:
     }
 
 
-def exact(value: Any) -> sp.Expr:
-    """A number as an exact sympy value ('0.1' → 1/10; floats by their shortest repr)."""
-    return sp.Rational(str(value)) if not isinstance(value, sp.Basic) else value
+def structure(regime: str, params: dict[str, Any]) -> dict[str, str]:
+    """The symbolic structure the structural options select: what identifies a derivation
+    (``paper`` and ``potential_flow`` share one, with κ symbolic)."""
+
+    def of(name: str) -> str:
+        value = params[name]
+        shared = regime == "high_re" and value in ("paper", "potential_flow")
+        return "ideal_fluid" if shared else value
+
+    return {"regime": regime, **{name: of(name) for name in STRUCTURAL[regime]}}
 
 
-def symbol_values(regime: str, params: dict[str, Any]) -> dict[sp.Symbol, sp.Expr]:
-    """Exact values of the derivation's symbols for resolved parameters."""
-    s = SYMBOLS[regime]
-    half = exact(params["length"]) / 6
+def symbol_values(
+    regime: str, params: dict[str, Any], number: Callable = float, pi: Any = math.pi
+) -> dict[str, Any]:
+    """Values of the derivation's symbols, by name, for resolved parameters.
+
+    ``number`` converts a parameter value and ``pi`` is π in that number type: floats by
+    default; :func:`swimgeom.derivation.swimmer.exact` gives exact SymPy values.
+    """
+    half = number(params["length"]) / 6
     if regime == "low_re":
         return {
-            s["L"]: half,
-            s["k"]: 2 * exact(params["drag_coefficient"]),
-            s["r"]: exact(params["drag_ratio"]),
+            "L": half,
+            "k": 2 * number(params["drag_coefficient"]),
+            "r": number(params["drag_ratio"]),
         }
-    rho = exact(params["fluid_density"])
-    rho_b = rho if params["body_density"] is None else exact(params["body_density"])
-    kappa = {"paper": sp.Integer(1), "potential_flow": sp.pi / 8, "none": sp.Integer(0)}[
-        params["added_mass"]
-    ]
+    rho = number(params["fluid_density"])
+    rho_b = rho if params["body_density"] is None else number(params["body_density"])
+    kappa = {"paper": 1, "potential_flow": pi / 8, "none": 0}[params["added_mass"]]
     return {
-        s["L"]: half,
-        s["b"]: half / exact(params["aspect_ratio"]),
-        s["rho"]: rho,
-        s["rho_b"]: rho_b,
-        s["kappa"]: kappa,
+        "L": half,
+        "b": half / number(params["aspect_ratio"]),
+        "rho": rho,
+        "rho_b": rho_b,
+        "kappa": number(kappa) if isinstance(kappa, int) else kappa,
     }

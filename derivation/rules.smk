@@ -4,6 +4,7 @@ rule codegen:
     output:
         header="results/codegen/swimgeom_{regime}.h",
         source="results/codegen/swimgeom_{regime}.c",
+        numpy="results/codegen/swimgeom_{regime}.py",
     log:
         "logs/derivation/codegen_{regime}.log",
     benchmark:

@@ -15,11 +15,29 @@ import sympy as sp
 
 from . import cache, kinematics, tensors
 from .connection import ClosedForm, assemble, connection_and_metric
-from .parameters import PARAMETERS, STRUCTURAL, SYMBOLS, ParameterError, resolve, symbol_values
+from .parameters import (
+    PARAMETERS,
+    STRUCTURAL,
+    SYMBOL_NAMES,
+    ParameterError,
+    resolve,
+    structure,
+    symbol_values,
+)
 
 ALPHA = (sp.Symbol("alpha1", real=True), sp.Symbol("alpha2", real=True))
 ROWS = ("x", "y", "theta")
 COLUMNS = ("alpha1", "alpha2")
+#: the derivation's parameter symbols by regime and name (see parameters.SYMBOL_MEANING)
+SYMBOLS: dict[str, dict[str, sp.Symbol]] = {
+    regime: {n: sp.Symbol(n, positive=True) for n in names}
+    for regime, names in SYMBOL_NAMES.items()
+}
+
+
+def exact(value: Any) -> sp.Expr:
+    """A number as an exact sympy value ('0.1' → 1/10; floats by their shortest repr)."""
+    return sp.Rational(str(value)) if not isinstance(value, sp.Basic) else value
 
 
 def three_link_chain() -> tuple[list[sp.Matrix], list[sp.Matrix]]:
@@ -66,7 +84,7 @@ class SwimmerDerivation:
     @property
     def cache_inputs(self) -> dict[str, str]:
         """What identifies this derivation in the disk cache (with the source fingerprint)."""
-        return _cache_inputs(self.regime, self.variant)
+        return structure(self.regime, self.variant)
 
     @property
     def symbols(self) -> dict[str, sp.Symbol]:
@@ -96,31 +114,26 @@ class SwimmerDerivation:
 
     def parameter_values(self, **params: Any) -> dict[sp.Symbol, sp.Expr]:
         """Exact symbol values for user parameters (defaults filled in, validated)."""
-        given = {**self.variant, **self.defaults, **params}
-        for name in STRUCTURAL[self.regime]:
-            if name in params and _structure(self.regime, given[name]) != _structure(
-                self.regime, self.variant[name]
-            ):
-                raise ParameterError(
-                    f"parameter {name}={params[name]!r} needs its own derivation: "
-                    f"derive({self.regime!r}, {name}={params[name]!r})"
-                )
-        return symbol_values(self.regime, resolve(self.regime, **given))
+        given = self._parameters(**params)
+        values = symbol_values(self.regime, given, number=exact, pi=sp.pi)
+        return {SYMBOLS[self.regime][n]: v for n, v in values.items()}
+
+    def _parameters(self, **params: Any) -> dict[str, Any]:
+        """Resolved parameters: the defaults given to derive() overridden by ``params``."""
+        given = resolve(self.regime, **{**self.variant, **self.defaults, **params})
+        if structure(self.regime, given) != self.cache_inputs:
+            name = next(n for n in STRUCTURAL[self.regime] if n in params)
+            raise ParameterError(
+                f"parameter {name}={params[name]!r} needs its own derivation: "
+                f"derive({self.regime!r}, {name}={params[name]!r})"
+            )
+        return given
 
     def numeric(self, **params: Any):
         """Vectorised numpy evaluators with parameters substituted (see :mod:`.numeric`)."""
-        from .numeric import NumericSwimmer
+        from .numeric import numeric_swimmer
 
-        return NumericSwimmer(self, self.parameter_values(**params))
-
-
-def _structure(regime: str, value: str) -> str:
-    """The symbolic structure a structural option selects (paper/potential_flow share one)."""
-    return "ideal_fluid" if regime == "high_re" and value in ("paper", "potential_flow") else value
-
-
-def _cache_inputs(regime: str, variant: dict[str, str]) -> dict[str, str]:
-    return {"regime": regime, **{k: _structure(regime, v) for k, v in variant.items()}}
+        return numeric_swimmer(self.regime, **self._parameters(**params))
 
 
 def derive(regime: str, **options: Any) -> SwimmerDerivation:
@@ -131,7 +144,7 @@ def derive(regime: str, **options: Any) -> SwimmerDerivation:
     """
     params = resolve(regime, **options)
     variant = {name: params[name] for name in STRUCTURAL[regime]}
-    inputs = _cache_inputs(regime, variant)
+    inputs = structure(regime, variant)
     name = "-".join(inputs.values())
     cached = cache.load(name, inputs)
     if cached is None:

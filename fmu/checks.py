@@ -13,7 +13,7 @@ from pathlib import Path
 import fmpy
 from fmpy.validation import validate_fmu
 
-from swimgeom.derivation import derive
+from swimgeom.derivation.numeric import numeric_swimmer
 from swimgeom.model import gait, strokes
 
 REGIMES = {1: "low_re", 2: "high_re"}
@@ -45,7 +45,7 @@ def simulate_purcell(fmu: Path, regime: int, amplitude: float, step: float = 0.0
 
 
 def python_purcell(regime: int, amplitude: float, tol: float = 1e-12) -> list[float]:
-    numeric = derive(REGIMES[regime]).numeric()
+    numeric = numeric_swimmer(REGIMES[regime])
     return gait.integrate(
         gait.original_frame(numeric), strokes.purcell_square(amplitude), tol=tol
     ).displacement.tolist()

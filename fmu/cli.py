@@ -1,17 +1,21 @@
-"""`swimgeom fmu build | check`: package the generated model as FMUs and check them."""
+"""`swimgeom fmu build | check`: package the generated model as FMUs and check them.
+
+fmpy is imported by the commands, not here: the other subcommands never load it.
+"""
 
 from pathlib import Path
 
-from . import build as fmu_build
-from . import checks
-
 
 def build_cmd(args) -> int:
+    from . import build as fmu_build
+
     fmu_build.build(Path(args.codegen), [Path(p) for p in args.coordinates], Path(args.out))
     return 0
 
 
 def check_cmd(args) -> int:
+    from . import checks
+
     checks.run_checks([Path(p) for p in args.fmu], Path(args.out))
     return 0
 

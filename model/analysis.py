@@ -17,7 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
-from swimgeom.derivation import derive
+from swimgeom.derivation.numeric import numeric_swimmer
 from swimgeom.derivation.parameters import canonical, resolve
 
 from . import estimates, gait, se2, strokes
@@ -44,10 +44,6 @@ def swimmer_length(regime: str, params: dict) -> float:
     return float(resolve(regime, **params)["length"])
 
 
-def numeric_model(regime: str, params: dict):
-    return derive(regime, **params).numeric()
-
-
 def _save_npz(path: Path, **arrays) -> None:
     """Write atomically, so a killed run never leaves a truncated results file."""
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -57,7 +53,7 @@ def _save_npz(path: Path, **arrays) -> None:
 
 
 def run_optimize(regime: str, params: dict, grid: Grid, out: Path) -> OptimizedCoordinates:
-    numeric = numeric_model(regime, params)
+    numeric = numeric_swimmer(regime, **params)
     t0 = time.perf_counter()
     oc = optimize(numeric, grid)
     elapsed = time.perf_counter() - t0
@@ -111,7 +107,7 @@ def load_coordinates(path: Path, regime: str, params: dict) -> OptimizedCoordina
 def run_fields(
     regime: str, params: dict, coords: OptimizedCoordinates, points: int, out: Path
 ) -> None:
-    numeric = numeric_model(regime, params)
+    numeric = numeric_swimmer(regime, **params)
     grid = Grid(points, coords.grid.half_width)
     a1, a2 = grid.mesh()
     orig = original(numeric, a1, a2)
@@ -138,7 +134,7 @@ def run_shapes(regime: str, params: dict, coords: OptimizedCoordinates, shapes, 
     "optimized": {...}, "frame": h}]}; links are [[x0, y0], [x1, y1]] per link, tail first.
     The optimized view places the optimized frame at the origin with θ = 0.
     """
-    numeric = numeric_model(regime, params)
+    numeric = numeric_swimmer(regime, **params)
     half = swimmer_length(regime, params) / 6
     items = []
     for a1, a2 in shapes:
@@ -236,7 +232,7 @@ def run_sweep(
     out: Path,
     summary_out: Path,
 ) -> list[dict]:
-    numeric = numeric_model(regime, params)
+    numeric = numeric_swimmer(regime, **params)
     length = swimmer_length(regime, params)
     rows = []
     t0 = time.perf_counter()
@@ -278,9 +274,8 @@ def run_optimal_strokes(
             f"joint limit {joint_limit!r} must be in (0, {coords.grid.half_width:g}] "
             "(the coordinate grid)"
         )
-    d = derive(regime, **params)
-    numeric = d.numeric()
-    c_tow = optimal.towing_coefficient(d, numeric.values)
+    numeric = numeric_swimmer(regime, **params)
+    c_tow = optimal.towing_coefficient(numeric)
     t0 = time.perf_counter()
     table = optimal.height_table(numeric, coords)
     progress(f"{regime}: height-function table in {time.perf_counter() - t0:.2f} s")

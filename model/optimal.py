@@ -224,11 +224,10 @@ def best_circle_and_square(numeric, coords, tol: float, bound: float) -> dict:
     return out
 
 
-def towing_coefficient(derivation, values: dict) -> float:
+def towing_coefficient(numeric) -> float:
     """c_tow = Ω₁₁[x, x] at r = 0: longitudinal drag (low Re) or effective mass (high Re) of the
     straight swimmer."""
-    at0 = {a: 0 for a in derivation.shape}
-    return float(derivation.omega[0, 0].xreplace(values).subs(at0))
+    return float(numeric.omega(0.0, 0.0)[0, 0])
 
 
 def is_pinched(samples: np.ndarray) -> bool:

@@ -1,7 +1,7 @@
 rule optimize_coordinates:
     input:
-        # the derivation is cached by the codegen step; every model step then loads it
-        derived=lambda w: f"results/codegen/swimgeom_{case_regime(w)}.c",
+        # codegen caches the generated numpy module (written here too); model steps load it
+        derived=lambda w: f"results/codegen/swimgeom_{case_regime(w)}.py",
         code=SOURCES["derivation"] + SOURCES["model"],
     output:
         "results/{case}/optimized_coordinates.npz",

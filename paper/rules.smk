@@ -60,7 +60,9 @@ rule manifest:
         expand("results/{case}/purcell_sweep.csv", case=SUMMARY_CASES),
         expand("results/{case}/summary.json", case=SUMMARY_CASES),
         expand(
-            "results/codegen/swimgeom_{regime}.{ext}", regime=REGIMES, ext=["c", "h"]
+            "results/codegen/swimgeom_{regime}.{ext}",
+            regime=REGIMES,
+            ext=["c", "h", "py"],
         ),
         "results/paper/numbers.json",
         "results/paper/paper.pdf",

@@ -17,16 +17,32 @@ def test_cache_hit_is_fast_and_keyed(derivation_cache):
     t = time.perf_counter()
     derive("low_re")
     assert time.perf_counter() - t < 2.0  # generous: the benchmark reports the real figure
-    files = list(derivation_cache.glob("low_re-rft-*.pickle"))
+    files = [f for f in derivation_cache.glob("low_re-rft-*.pickle") if "-numpy-" not in f.name]
     assert len(files) == 1
     assert cache.key({"regime": "low_re", "drag_model": "rft"}) != cache.key(
         {"regime": "low_re", "drag_model": "kinematic_snake"}
     )
 
 
+def test_numeric_model_needs_no_sympy_once_cached(derivation_cache):
+    """A model process loads the generated numpy code from the cache without importing SymPy."""
+    derive("low_re").numeric()  # fills the cache (derivation and generated numpy module)
+    code = (
+        "import sys; from swimgeom.derivation.numeric import numeric_swimmer; "
+        "a = numeric_swimmer('low_re', drag_ratio=3).connection(0.0, 0.0); "
+        "print('sympy' in sys.modules, a[2, 1])"
+    )
+    env = {**os.environ, "SWIMGEOM_CACHE": str(derivation_cache)}
+    out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    imported, a_theta = out.stdout.split()
+    assert imported == "False"
+    assert float(a_theta) == pytest.approx(7 / 27)  # θ row at the straight shape: r-independent
+
+
 def test_corrupt_cache_is_recomputed(derivation_cache, capsys):
     d = derive("low_re")
-    (path,) = derivation_cache.glob("low_re-rft-*.pickle")
+    (path,) = [f for f in derivation_cache.glob("low_re-rft-*.pickle") if "-numpy-" not in f.name]
     path.write_bytes(b"garbage")
     again = derive("low_re")
     assert again.local_connection == d.local_connection
