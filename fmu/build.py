@@ -8,11 +8,13 @@ The zip archives are deterministic (sorted entries, fixed timestamps).
 """
 
 import hashlib
+import os
 import shutil
 import subprocess
 import sys
 import tempfile
 import zipfile
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import fmpy
@@ -36,29 +38,59 @@ def say(message: str) -> None:
     print(f"[swimgeom fmu] {message}", file=sys.stderr, flush=True)
 
 
+COMMON_SOURCES = (
+    "instance.c",
+    "swimmer.c",
+    "beta_table.c",
+    "swimgeom_low_re.c",
+    "swimgeom_high_re.c",
+)
+#: (platform folder per FMI version 2, 3), compiler, compile flags, link flags, binary suffix
+PLATFORMS = (
+    (("linux64", "x86_64-linux"), "cc", ("-fPIC",), (), ".so"),
+    (
+        ("win64", "x86_64-windows"),
+        MINGW,
+        (),
+        ("-static-libgcc", "-Wl,--no-insert-timestamp", "-Wl,--disable-auto-image-base"),
+        ".dll",
+    ),
+)
+
+
 def _sources(fmi: int) -> list[str]:
-    return [
-        f"fmi{fmi}.c",
-        "instance.c",
-        "swimmer.c",
-        "beta_table.c",
-        "swimgeom_low_re.c",
-        "swimgeom_high_re.c",
-    ]
+    return [f"fmi{fmi}.c", *COMMON_SOURCES]
 
 
-def compile_binary(src: Path, fmi: int, out: Path, compiler: str = "cc", extra: tuple = ()) -> None:
-    out.parent.mkdir(parents=True, exist_ok=True)
-    cmd = [
-        compiler,
-        *CFLAGS,
-        "-shared",
-        f"-I{src}",
-        f"-I{HEADERS}",
-        *[str(src / s) for s in _sources(fmi)],
-    ]
-    cmd += ["-o", str(out), *extra, "-lm"]
-    subprocess.run(cmd, check=True)
+def _compile_all(src: Path, platforms: list[tuple], versions: tuple[int, ...]) -> dict:
+    """Compile each source once per platform (the FMI 2 and 3 binaries share all but their
+    adapter), concurrently, then link one binary per platform and version.
+
+    The compiler runs in ``src`` with relative names, so no temporary path reaches a binary.
+    Returns {(platform, fmi): path of the linked binary}.
+    """
+    jobs = []
+    for _, cc, cflags, _, _ in platforms:
+        objects = src.parent / "objects" / cc
+        objects.mkdir(parents=True, exist_ok=True)
+        for name in [*COMMON_SOURCES, *(f"fmi{v}.c" for v in versions)]:
+            out = objects / name.replace(".c", ".o")
+            jobs.append([cc, *CFLAGS, *cflags, f"-I{HEADERS}", "-c", name, "-o", str(out)])
+    with ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
+        for done in pool.map(lambda cmd: subprocess.run(cmd, cwd=src), jobs):
+            if done.returncode:
+                raise RuntimeError(f"compiling the FMU failed: {' '.join(done.args)}")
+    binaries = {}
+    for folders, cc, _, ldflags, suffix in platforms:
+        objects = src.parent / "objects" / cc
+        for fmi in versions:
+            out = src.parent / "binaries" / f"{folders[fmi - 2]}-fmi{fmi}{suffix}"
+            out.parent.mkdir(parents=True, exist_ok=True)
+            objs = [str(objects / n.replace(".c", ".o")) for n in _sources(fmi)]
+            cmd = [cc, "-shared", *objs, "-o", str(out), *ldflags, "-lm"]
+            subprocess.run(cmd, cwd=src, check=True)
+            binaries[folders[fmi - 2], fmi] = out
+    return binaries
 
 
 def _zip(folder: Path, target: Path) -> None:
@@ -92,55 +124,49 @@ def build(
     payload += repr(variables.VARIABLES)
     token = variables.guid(payload)
     docs = index_html(token)
+    platforms = [p for p in PLATFORMS if shutil.which(p[1])]
+    if len(platforms) < len(PLATFORMS):
+        say(
+            f"{MINGW} is not installed, so there are no Windows binaries"
+            " (apt-get install mingw-w64)"
+        )
     built = []
-    for fmi, name, plat_linux, plat_win in (
-        (2, "ThreeLinkSwimmer.fmu", "linux64", "win64"),
-        (3, "ThreeLinkSwimmer-fmi3.fmu", "x86_64-linux", "x86_64-windows"),
-    ):
-        if fmi not in versions:
-            continue
-        with tempfile.TemporaryDirectory() as tmp:
-            root = Path(tmp)
-            src = root / "sources"
-            src.mkdir()
-            for s in [*_sources(fmi), "instance.h", "swimmer.h"]:
-                if s not in generated:
-                    shutil.copy2(SRC / s, src / s)
-            for n, text in generated.items():
-                (src / n).write_text(text)
-            (src / "beta_tables.h").write_text(beta)
-            (src / "config.h").write_text(variables.config_h(token))
+    with tempfile.TemporaryDirectory() as tmp:
+        work = Path(tmp)
+        src = work / "sources"
+        src.mkdir()
+        for s in sorted({*_sources(2), *_sources(3), "instance.h", "swimmer.h"} - set(generated)):
+            shutil.copy2(SRC / s, src / s)
+        for n, text in generated.items():
+            (src / n).write_text(text)
+        (src / "beta_tables.h").write_text(beta)
+        (src / "config.h").write_text(variables.config_h(token))
+        binaries = _compile_all(src, platforms, versions)
+        for fmi, name in ((2, "ThreeLinkSwimmer.fmu"), (3, "ThreeLinkSwimmer-fmi3.fmu")):
+            if fmi not in versions:
+                continue
+            root = work / f"fmi{fmi}"
+            (root / "sources").mkdir(parents=True)
+            for s in [*_sources(fmi), *sorted(set(GENERATED) - set(_sources(fmi)))]:
+                shutil.copy2(src / s, root / "sources" / s)
+            for s in ("instance.h", "swimmer.h", "beta_tables.h", "config.h"):
+                shutil.copy2(src / s, root / "sources" / s)
             if fmi == 2:
                 md = variables.model_description_fmi2(token, DESCRIPTION, _sources(2))
             else:
                 md = variables.model_description_fmi3(token, DESCRIPTION)
-                (src / "buildDescription.xml").write_text(
+                (root / "sources" / "buildDescription.xml").write_text(
                     variables.build_description_fmi3(_sources(3))
                 )
             (root / "modelDescription.xml").write_text(md)
             (root / "documentation").mkdir()
             (root / "documentation" / "index.html").write_text(docs)
-            compile_binary(
-                src,
-                fmi,
-                root / "binaries" / plat_linux / "ThreeLinkSwimmer.so",
-                "cc",
-                ("-fPIC",),
-            )
-            if shutil.which(MINGW):
-                compile_binary(
-                    src,
-                    fmi,
-                    root / "binaries" / plat_win / "ThreeLinkSwimmer.dll",
-                    MINGW,
-                    ("-static-libgcc", "-Wl,--no-insert-timestamp"),
-                )
-                say(f"FMI {fmi}: built {plat_linux} and {plat_win}")
-            else:
-                say(
-                    f"FMI {fmi}: built {plat_linux}; {MINGW} is not installed, so there is no "
-                    f"{plat_win} binary (apt-get install mingw-w64)"
-                )
+            for (folder, version), binary in binaries.items():
+                if version == fmi:
+                    target = root / "binaries" / folder / f"ThreeLinkSwimmer{binary.suffix}"
+                    target.parent.mkdir(parents=True)
+                    shutil.copy2(binary, target)
+            say(f"FMI {fmi}: built {', '.join(f for f, v in binaries if v == fmi)}")
             target = out / name
             _zip(root, target)
             built.append(target)

@@ -1,4 +1,5 @@
-"""results/MANIFEST.sha256: checksums of every figure, table and the paper (sha256sum format).
+"""results/MANIFEST.sha256: checksums of every figure, table, the generated code, the FMUs and
+the paper (sha256sum format).
 
 optimal_strokes.json is not listed: it records wall-clock times, so its bytes differ between
 runs; every number the paper takes from it goes through numbers.json, which is listed."""

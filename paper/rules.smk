@@ -66,6 +66,8 @@ rule manifest:
         ),
         "results/paper/numbers.json",
         "results/paper/paper.pdf",
+        "results/fmu/ThreeLinkSwimmer.fmu",
+        "results/fmu/ThreeLinkSwimmer-fmi3.fmu",
     output:
         "results/MANIFEST.sha256",
     log:

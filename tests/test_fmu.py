@@ -55,7 +55,21 @@ def built(tmp_path_factory):
     guid = re.search(
         r'guid="([^"]+)"', zipfile.ZipFile(fmi2).read("modelDescription.xml").decode()
     ).group(1)
-    return {"fmi2": fmi2, "fmi3": fmi3, "guid": guid, "root": root, "coords": coords}
+    return {
+        "fmi2": fmi2,
+        "fmi3": fmi3,
+        "guid": guid,
+        "root": root,
+        "coords": coords,
+        "codegen": codegen,
+    }
+
+
+def test_rebuild_gives_identical_bytes(built, tmp_path):
+    """Same inputs, same FMUs: binaries carry no temp path, timestamp or random image base."""
+    again = fmu_build.build(built["codegen"], built["coords"], tmp_path)
+    for version, path in zip(("fmi2", "fmi3"), again, strict=True):
+        assert path.read_bytes() == built[version].read_bytes(), version
 
 
 def python_displacement(regime: str, amplitude: float = 1.0) -> np.ndarray:
