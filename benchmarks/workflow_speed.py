@@ -30,13 +30,14 @@ def timed(cmd: list[str], cwd: Path, env: dict) -> tuple[float, str]:
     return elapsed, out.stdout + out.stderr
 
 
-def job_seconds(clone: Path) -> dict[str, float]:
-    """Wall seconds of each job of the last run, from the rules' benchmark files."""
+def job_seconds(clone: Path) -> dict[str, tuple[float, int]]:
+    """(wall seconds, file mtime) of each job's last run, from the rules' benchmark files."""
     jobs = {}
     for path in sorted((clone / "logs" / "benchmarks").rglob("*.tsv")):
         with path.open() as f:
             rows = list(csv.DictReader(f, delimiter="\t"))
-        jobs[str(path.relative_to(clone / "logs" / "benchmarks"))] = float(rows[-1]["s"])
+        name = str(path.relative_to(clone / "logs" / "benchmarks"))
+        jobs[name] = (float(rows[-1]["s"]), path.stat().st_mtime_ns)
     return jobs
 
 
@@ -61,19 +62,18 @@ def main() -> None:
         if "order: 4 " not in text:
             sys.exit(f"{config}: expected 'strokes: order: 4' to change")
         config.write_text(text.replace("order: 4 ", "order: 3 ", 1))
-        before = dict(jobs)
         changed, _ = timed(run, clone, env)
         after = job_seconds(clone)
-        rerun = sorted(k for k in after if after[k] != before.get(k))
+        rerun = sorted(k for k in after if after[k][1] != jobs[k][1])
 
-    serial = sum(jobs.values())
+    serial = sum(s for s, _ in jobs.values())
     print(f"dependency install (uv sync, excluded): {install:.1f} s")
     print(f"cold end-to-end: {cold:.1f} s  (aim ≤ 60 s)")
     print(
         f"  baseline, sum of {len(jobs)} job times (one core): {serial:.1f} s"
         f" → ×{serial / cold:.2f} from running jobs in parallel"
     )
-    for name, s in sorted(jobs.items(), key=lambda kv: -kv[1])[:6]:
+    for name, (s, _) in sorted(jobs.items(), key=lambda kv: -kv[1][0])[:6]:
         print(f"  {s:6.2f} s  {name}")
     print(f"no-op rerun: {noop:.2f} s  (aim ≤ 3 s)")
     print(f"  baseline, `import snakemake.api` alone: {imp:.2f} s → ×{noop / imp:.2f}")
