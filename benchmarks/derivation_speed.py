@@ -24,26 +24,41 @@ t1 = time.perf_counter()
 for regime in ("low_re", "high_re"):
     generate_c(derive(regime))
 t2 = time.perf_counter()
-print(f"{t1 - t0:.3f} {t2 - t1:.3f}")
+for regime in ("low_re", "high_re"):
+    derive(regime).numeric()
+t3 = time.perf_counter()
+print(f"{t1 - t0:.3f} {t2 - t1:.3f} {t3 - t2:.3f}")
+"""
+
+MODEL_START = """
+import time
+t0 = time.perf_counter()
+from swimgeom.derivation.numeric import numeric_swimmer
+for regime in ("low_re", "high_re"):
+    numeric_swimmer(regime)
+print(f"{time.perf_counter() - t0:.3f}")
 """
 
 
-def child(cache: str) -> tuple[float, float]:
+def child(cache: str, code: str) -> list[float]:
     env = {**os.environ, "SWIMGEOM_CACHE": cache}
     out = subprocess.run(
-        [sys.executable, "-c", CHILD], env=env, capture_output=True, text=True, check=True
+        [sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True
     )
-    imp, work = (float(v) for v in out.stdout.split())
-    return imp, work
+    return [float(v) for v in out.stdout.split()]
 
 
 def main() -> None:
     with tempfile.TemporaryDirectory() as cache:
-        imp, cold = child(cache)
-        _, warm = child(cache)
+        imp, cold, numpy_cold = child(cache, CHILD)
+        _, warm, numpy_warm = child(cache, CHILD)
+        (start,) = child(cache, MODEL_START)
     print(f"import swimgeom.derivation: {imp:.2f} s")
     print(f"cold derive + simplify + C codegen, both regimes: {cold:.2f} s  (target ≤ 10 s)")
+    print(f"  then the generated numpy modules (CSE + print), both regimes: {numpy_cold:.2f} s")
     print(f"cached rerun (derive from cache + C codegen): {warm:.2f} s")
+    print(f"model start: numeric models of both regimes from the cache, no SymPy: {start:.2f} s")
+    print(f"  (import included; baseline, cached derive().numeric(): {imp + numpy_warm:.2f} s)")
 
     from swimgeom.derivation import derive
 
