@@ -126,4 +126,8 @@ def test_codegen_is_deterministic(tmp_path, derivation_cache):
             capture_output=True,
         )
         outs.append({p.name: p.read_bytes() for p in out.iterdir()})
-    assert outs[0] == outs[1] and len(outs[0]) == 2
+    assert outs[0] == outs[1] and sorted(outs[0]) == [
+        "swimgeom_low_re.c",
+        "swimgeom_low_re.h",
+        "swimgeom_low_re.py",
+    ]
