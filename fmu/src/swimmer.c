@@ -210,8 +210,10 @@ static int integrate_piece(const SwimmerData *d, double t, double t_end, double 
         *h_next = h;
         if (h < 1e-14 * fmax(1.0, fabs(t_end)) || ++steps > 10000000) return -1;
     }
-    y[0] = y0[0] + d->alpha1_dot * (t_end - t0);
-    y[1] = y0[1] + d->alpha2_dot * (t_end - t0);
+    if (d->gait == 0) { /* the shape is linear in the inputs; built-in gaits set it in swimmer_step */
+        y[0] = y0[0] + d->alpha1_dot * (t_end - t0);
+        y[1] = y0[1] + d->alpha2_dot * (t_end - t0);
+    }
     return 0;
 }
 
