@@ -27,10 +27,8 @@ def test_low_re_origin_exact():
     )
 
 
-def independent_connection(
-    regime, a1, a2, length=1.0, r=2.0, k=2.0, aspect=10.0, rho=1.0, kappa=1.0
-):
-    """Numeric A from link geometry written out by hand (paper eqs. 6–8 with L ξθ), numpy solve."""
+def independent_omega(regime, a1, a2, length=1.0, r=2.0, k=2.0, aspect=10.0, rho=1.0, kappa=1.0):
+    """Numeric Ω = Σ JᵀTJ from link geometry written out by hand (paper eqs. 6–8 with L ξθ)."""
     L = length / 6
     c1, s1, c2, s2 = np.cos(a1), np.sin(a1), np.cos(a2), np.sin(a2)
     j1 = np.array([[c1, -s1, L * s1, 0, 0], [s1, c1, -(1 + c1) * L, L, 0], [0, 0, 1, -1, 0]])
@@ -48,7 +46,12 @@ def independent_connection(
                 m * (a * a + b * b) / 4 + kappa * rho * (a * a - b * b) ** 2,
             ]
         )
-    omega = sum(j.T @ t @ j for j in (j1, j2, j3))
+    return sum(j.T @ t @ j for j in (j1, j2, j3))
+
+
+def independent_connection(regime, a1, a2, **kw):
+    """Numeric A = Ω₁₁⁻¹ Ω₁₂ by a numpy solve of the hand-written Ω."""
+    omega = independent_omega(regime, a1, a2, **kw)
     return np.linalg.solve(omega[:3, :3], omega[:3, 3:])
 
 
@@ -67,6 +70,17 @@ def test_symbolic_matches_independent_numeric(models, name, regime, kw):
             independent_connection(regime, a1, a2, **kw),
             atol=1e-12,
         )
+
+
+@pytest.mark.parametrize("regime", ["low_re", "high_re"])
+def test_generated_omega_matches_independent_numeric(models, regime):
+    """The generated numpy module's Ω (used for c_tow) against the hand-written assembly."""
+    a1, a2 = SHAPES.T
+    np.testing.assert_allclose(
+        models[regime].omega(a1, a2),
+        np.stack([independent_omega(regime, x, y) for x, y in SHAPES]),
+        atol=1e-12,
+    )
 
 
 def test_parameters_substitute(derivation_cache):
