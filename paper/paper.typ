@@ -124,7 +124,7 @@ $P = (S slash T)^2$ and speed $U = Delta x slash T$, where $S = integral.cont sq
 is the path length in the dissipated-power (low Re) or kinetic-energy (high Re) metric $M$ from
 the derivation. At fixed power $U = sqrt(P) Delta x slash S$, and the towed-swimmer efficiency is
 $c_"tow" (Delta x slash S)^2$, so both are maximised by maximising $Delta x slash S$. Strokes are
-Fourier series of order #S.low_re.order; $Delta x$ is estimated from the optimized total height
+Fourier series of order #S.low_re.order\; $Delta x$ is estimated from the optimized total height
 function, the gradient is the Ramasamy–Hatton variational one, and every optimum is
 re-integrated exactly on $S E(2)$.
 
