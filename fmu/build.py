@@ -19,7 +19,9 @@ from pathlib import Path
 
 import fmpy
 
-from swimgeom.model.analysis import load_coordinates
+from swimgeom.derivation.parameters import STRUCTURAL, canonical
+from swimgeom.model.analysis import read_coordinates
+from swimgeom.model.coordinates import OptimizedCoordinates
 
 from . import variables
 from .documentation import index_html
@@ -31,6 +33,7 @@ GENERATED = ("swimgeom_low_re.c", "swimgeom_low_re.h", "swimgeom_high_re.c", "sw
 CFLAGS = ["-std=c99", "-O2", "-Wall", "-Wextra", "-Werror", "-fvisibility=hidden"]
 MINGW = "x86_64-w64-mingw32-gcc"
 DESCRIPTION = "Three-link swimmer (Hatton & Choset)"
+#: the swimmer each optimized-coordinates file must be (numeric parameters may differ)
 TABLE_CASES = (("low_re", {}), ("high_re", {}), ("high_re", {"added_mass": "potential_flow"}))
 
 
@@ -93,6 +96,36 @@ def _compile_all(src: Path, platforms: list[tuple], versions: tuple[int, ...]) -
     return binaries
 
 
+def _read_tables(coordinates: list[Path]) -> list[tuple[dict, OptimizedCoordinates]]:
+    """(parameters, optimized coordinates) of the three files, checked to be the low-Re,
+    high-Re (paper added mass) and high-Re (potential-flow) swimmers the FMU holds, with one
+    aspect ratio and links at the fluid density, as the FMU's parameters can express."""
+    if len(coordinates) != len(TABLE_CASES):
+        raise ValueError(
+            f"expected {len(TABLE_CASES)} optimized-coordinate files, got {len(coordinates)}"
+        )
+    read = []
+    for path, (want, options) in zip(coordinates, TABLE_CASES, strict=True):
+        regime, params, coords = read_coordinates(path)
+        need = {k: canonical(want, **options)[k] for k in STRUCTURAL[want]}
+        if regime != want or any(params[k] != v for k, v in need.items()):
+            raise ValueError(
+                f"{path} is for {regime} with {params}; the FMU needs {want} with {need} here "
+                "(files in the order: low Re, high Re paper, high Re potential flow)"
+            )
+        if params.get("body_density") is not None:
+            raise ValueError(
+                f"{path}: the FMU's links are at the fluid density; body_density is set"
+            )
+        read.append((params, coords))
+    if read[1][0]["aspect_ratio"] != read[2][0]["aspect_ratio"]:
+        raise ValueError(
+            f"{coordinates[1]} and {coordinates[2]} are for different aspect ratios "
+            f"({read[1][0]['aspect_ratio']:g}, {read[2][0]['aspect_ratio']:g}); the FMU has one"
+        )
+    return read
+
+
 def _zip(folder: Path, target: Path) -> None:
     target.parent.mkdir(parents=True, exist_ok=True)
     tmp = target.with_suffix(".tmp")
@@ -110,12 +143,10 @@ def _zip(folder: Path, target: Path) -> None:
 def build(
     codegen: Path, coordinates: list[Path], out: Path, versions: tuple[int, ...] = (2, 3)
 ) -> list[Path]:
-    tables = [
-        load_coordinates(p, regime, params)
-        for p, (regime, params) in zip(coordinates, TABLE_CASES, strict=True)
-    ]
+    read = _read_tables(coordinates)
+    starts = {"drag_ratio": read[0][0]["drag_ratio"], "aspect_ratio": read[1][0]["aspect_ratio"]}
     generated = {name: (codegen / name).read_text() for name in GENERATED}
-    beta = beta_tables_h(tables)
+    beta = beta_tables_h([c for _, c in read], [p["length"] for p, _ in read], starts)
     payload = (
         "".join(generated.values())
         + beta
@@ -123,7 +154,7 @@ def build(
     )
     payload += repr(variables.VARIABLES)
     token = variables.guid(payload)
-    docs = index_html(token)
+    docs = index_html(token, starts)
     platforms = [p for p in PLATFORMS if shutil.which(p[1])]
     if len(platforms) < len(PLATFORMS):
         say(
@@ -140,7 +171,7 @@ def build(
         for n, text in generated.items():
             (src / n).write_text(text)
         (src / "beta_tables.h").write_text(beta)
-        (src / "config.h").write_text(variables.config_h(token))
+        (src / "config.h").write_text(variables.config_h(token, starts))
         binaries = _compile_all(src, platforms, versions)
         for fmi, name in ((2, "ThreeLinkSwimmer.fmu"), (3, "ThreeLinkSwimmer-fmi3.fmu")):
             if fmi not in versions:
@@ -152,9 +183,9 @@ def build(
             for s in ("instance.h", "swimmer.h", "beta_tables.h", "config.h"):
                 shutil.copy2(src / s, root / "sources" / s)
             if fmi == 2:
-                md = variables.model_description_fmi2(token, DESCRIPTION, _sources(2))
+                md = variables.model_description_fmi2(token, DESCRIPTION, _sources(2), starts)
             else:
-                md = variables.model_description_fmi3(token, DESCRIPTION)
+                md = variables.model_description_fmi3(token, DESCRIPTION, starts)
                 (root / "sources" / "buildDescription.xml").write_text(
                     variables.build_description_fmi3(_sources(3))
                 )

@@ -44,11 +44,21 @@ def simulate_purcell(fmu: Path, regime: int, amplitude: float, step: float = 0.0
     return {name: float(r[name][-1]) for name in ("x", "y", "theta", "x_opt", "y_opt", "theta_opt")}
 
 
-def python_purcell(regime: int, amplitude: float, tol: float = 1e-12) -> list[float]:
-    numeric = numeric_swimmer(REGIMES[regime])
+def python_purcell(regime: int, amplitude: float, tol: float = 1e-12, **params) -> list[float]:
+    numeric = numeric_swimmer(REGIMES[regime], **params)
     return gait.integrate(
         gait.original_frame(numeric), strokes.purcell_square(amplitude), tol=tol
     ).displacement.tolist()
+
+
+def start_parameters(fmu: Path) -> dict[int, dict[str, float]]:
+    """The Python model's parameters of each regime that the FMU's start values describe."""
+    start = {v.name: v.start for v in fmpy.read_model_description(str(fmu)).modelVariables}
+    shared = {"length": float(start["length"])}
+    return {
+        1: {**shared, "drag_ratio": float(start["drag_ratio"])},
+        2: {**shared, "aspect_ratio": float(start["aspect_ratio"])},
+    }
 
 
 def run_checks(fmus: list[Path], out: Path, amplitude: float = 1.0) -> dict:
@@ -58,9 +68,10 @@ def run_checks(fmus: list[Path], out: Path, amplitude: float = 1.0) -> dict:
         problems = validate_fmu(str(fmu))
         ok, _ = fmutool_check(fmu)
         sims = {}
+        params = start_parameters(fmu)
         for regime in REGIMES:
             got = simulate_purcell(fmu, regime, amplitude)
-            ref = python_purcell(regime, amplitude)
+            ref = python_purcell(regime, amplitude, **params[regime])
             err = max(abs(got[k] - v) for k, v in zip(("x", "y", "theta"), ref, strict=True))
             sims[REGIMES[regime]] = {"fmu": got, "python": ref, "max_abs_difference": err}
             if err > 1e-8:

@@ -2,13 +2,15 @@
 
 from xml.sax.saxutils import escape
 
-from .variables import VARIABLES
+from .variables import VARIABLES, check_starts, start_value
 
 
-def index_html(token: str) -> str:
+def index_html(token: str, starts: dict[str, float]) -> str:
+    check_starts(starts)
     rows = "\n".join(
         f"<tr><td><code>{v.name}</code></td><td>{v.causality}</td><td>{v.type}</td>"
-        f"<td>{'' if v.start is None else v.start}</td><td>{escape(v.unit)}</td>"
+        f"<td>{'' if start_value(v, starts) is None else start_value(v, starts)}</td>"
+        f"<td>{escape(v.unit)}</td>"
         f"<td>{escape(v.description)}</td></tr>"
         for v in VARIABLES
     )
@@ -29,8 +31,11 @@ instantiation token {escape(token)}.</p>
 reconstruction equation; d/dt (x, y) = R(theta) (xi_x, xi_y), d theta/dt = xi_theta.</li>
 <li>Optimized frame (x_opt, y_opt, theta_opt) = pose * beta(alpha), with beta the optimized
 coordinates of the paper's section 5, interpolated bicubically from tables the pipeline
-computed for the default swimmer (drag ratio 2, aspect ratio 10) and scaled with
-<code>length</code>; other drag or aspect ratios keep the default table.</li>
+computed for drag ratio {starts["drag_ratio"]:g} (low Re) and aspect ratio
+{starts["aspect_ratio"]:g} (high Re) &mdash; the start values of those parameters &mdash; and
+scaled with <code>length</code> (they do not depend on the drag coefficient or the density).
+For another drag or aspect ratio the three outputs are NaN, and exitInitializationMode logs a
+warning saying which value the table is for: rebuild the FMU with the pipeline for it.</li>
 <li>Built-in gaits are functions of the FMU time: the Purcell square runs clockwise
 (a, a) &rarr; (a, -a) &rarr; (-a, -a) &rarr; (-a, a), each edge a quarter period; the ellipse is
 alpha1 = A1 cos(2 pi t/T), alpha2 = A2 cos(2 pi t/T - phase). With gait 0 the shape follows the

@@ -1,7 +1,9 @@
 """Optimized-frame tables for the FMU: node values and derivatives of β for bicubic Hermite.
 
 Reads the model stage's ``optimized_coordinates.npz`` files (low Re, high Re with the paper's
-added mass, high Re with the potential-flow value, in that order) and writes C arrays.
+added mass, high Re with the potential-flow value, in that order) and writes C arrays, with β_x
+and β_y divided by the swimmer length the tables were made for (the FMU multiplies by its own
+``length``), and the drag and aspect ratio they hold for.
 """
 
 import numpy as np
@@ -9,7 +11,8 @@ import numpy as np
 from swimgeom.model.coordinates import OptimizedCoordinates
 
 
-def beta_tables_h(tables: list[OptimizedCoordinates]) -> str:
+def beta_tables_h(tables: list[OptimizedCoordinates], lengths: list[float], ratios: dict) -> str:
+    """C header of the tables; ``ratios``: {"drag_ratio": r, "aspect_ratio": a/b} they are for."""
     grid = tables[0].grid
     if any(t.grid != grid for t in tables):
         raise ValueError("all optimized-coordinate tables must share one grid")
@@ -23,18 +26,20 @@ def beta_tables_h(tables: list[OptimizedCoordinates]) -> str:
         f"#define BETA_N {len(axis)}",
         f"#define BETA_LO ({float(axis[0])!r})",
         f"#define BETA_STEP ({float(axis[1] - axis[0])!r})",
+        f"#define BETA_DRAG_RATIO ({float(ratios['drag_ratio'])!r})",
+        f"#define BETA_ASPECT_RATIO ({float(ratios['aspect_ratio'])!r})",
         "int beta_table_eval(int table, double a1, double a2, double beta[3]);",
         "#ifdef SWIMGEOM_BETA_DATA",
         f"static const double BETA_DATA[{len(tables)}][3][{len(axis) ** 2 * 4}] = {{",
     ]
-    for t in tables:
+    for t, length in zip(tables, lengths, strict=True):
         lines.append("  {")
-        for spline in t._splines():
+        for spline, scale in zip(t._splines(), (1 / length, 1 / length, 1.0), strict=True):
             f = spline.ev(a1, a2)
             fx = spline.ev(a1, a2, dx=1)
             fy = spline.ev(a1, a2, dy=1)
             fxy = spline.ev(a1, a2, dx=1, dy=1)
-            data = np.stack([f, fx, fy, fxy], axis=-1).ravel()
+            data = scale * np.stack([f, fx, fy, fxy], axis=-1).ravel()
             lines.append("    {" + ", ".join(f"{v:.17g}" for v in data) + "},")
         lines.append("  },")
     lines += ["};", "#endif", "#endif", ""]

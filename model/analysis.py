@@ -90,18 +90,25 @@ def run_optimize(regime: str, params: dict, grid: Grid, out: Path) -> OptimizedC
     return oc
 
 
-def load_coordinates(path: Path, regime: str, params: dict) -> OptimizedCoordinates:
-    """Read optimized coordinates, refusing a file made for another regime or parameters."""
+def read_coordinates(path: Path) -> tuple[str, dict, OptimizedCoordinates]:
+    """Optimized coordinates with the regime and resolved parameters they were made for."""
     with np.load(path) as f:
-        stored = json.loads(str(f["parameters"]))
-        if str(f["regime"]) != regime or canonical(regime, **stored) != canonical(regime, **params):
-            raise ValueError(
-                f"{path} was made for {f['regime']} with {f['parameters']}, not {regime} with "
-                f"{json.dumps(params, sort_keys=True)}: rerun the optimize step"
-            )
+        regime = str(f["regime"])
+        params = canonical(regime, **json.loads(str(f["parameters"])))
         axis = f["alpha"]
         grid = Grid(len(axis), float(axis[-1]))
-        return OptimizedCoordinates(grid, f["beta_x"], f["beta_y"], f["beta_theta"])
+        return regime, params, OptimizedCoordinates(grid, f["beta_x"], f["beta_y"], f["beta_theta"])
+
+
+def load_coordinates(path: Path, regime: str, params: dict) -> OptimizedCoordinates:
+    """Read optimized coordinates, refusing a file made for another regime or parameters."""
+    stored_regime, stored, coords = read_coordinates(path)
+    if stored_regime != regime or stored != canonical(regime, **params):
+        raise ValueError(
+            f"{path} was made for {stored_regime} with {json.dumps(stored, sort_keys=True)}, not "
+            f"{regime} with {json.dumps(params, sort_keys=True)}: rerun the optimize step"
+        )
+    return coords
 
 
 def run_fields(

@@ -16,6 +16,7 @@ from fmpy.validation import validate_fmu
 
 from swimgeom.derivation import derive
 from swimgeom.derivation.codegen import c_prefix, generate_c
+from swimgeom.derivation.numeric import numeric_swimmer
 from swimgeom.fmu import build as fmu_build
 from swimgeom.fmu import checks
 from swimgeom.model import analysis, gait, se2, strokes
@@ -99,6 +100,34 @@ def test_optimized_frame_output(built):
     h = coords.frame(1.0, 1.0)[0]  # the Purcell square ends where it started, at (a, a)
     expected = se2.compose(np.array([got["x"], got["y"], got["theta"]]), h)
     np.testing.assert_allclose([got["x_opt"], got["y_opt"], got["theta_opt"]], expected, atol=1e-6)
+
+
+def test_tables_for_another_swimmer(built, tmp_path, capfd):
+    """A pipeline run with drag_ratio = 3 and length 2 builds an FMU whose defaults match its
+    tables; for another drag ratio the optimized frame is NaN with a warning, never stale."""
+    params = {"drag_ratio": 3, "length": 2}
+    low = tmp_path / "low_r3.npz"
+    analysis.run_optimize("low_re", params, Grid(31), low)
+    fmi2, _ = fmu_build.build(built["codegen"], [low, *built["coords"][1:]], tmp_path / "out")
+    md = zipfile.ZipFile(fmi2).read("modelDescription.xml").decode()
+    assert re.search(r'name="drag_ratio"[^>]*>\s*<Real start="3.0"/>', md)
+    got = checks.simulate_purcell(fmi2, 1, 1.0, length=2.0)
+    numeric = numeric_swimmer("low_re", **params)
+    ref = gait.integrate(gait.original_frame(numeric), strokes.purcell_square(1.0), tol=1e-12)
+    np.testing.assert_allclose([got["x"], got["y"], got["theta"]], ref.displacement, atol=1e-8)
+    h = analysis.load_coordinates(low, "low_re", params).frame(1.0, 1.0)[0]
+    expected = se2.compose(np.array([got["x"], got["y"], got["theta"]]), h)
+    np.testing.assert_allclose([got["x_opt"], got["y_opt"], got["theta_opt"]], expected, atol=1e-6)
+    capfd.readouterr()
+    other = checks.simulate_purcell(fmi2, 1, 1.0, drag_ratio=2.0)
+    assert np.isfinite(other["x"]) and np.isnan([other[k] for k in ("x_opt", "theta_opt")]).all()
+    assert "optimized-frame table is for drag_ratio = 3, not 2" in capfd.readouterr().out
+
+
+def test_build_refuses_tables_in_the_wrong_order(built, tmp_path):
+    wrong = [built["coords"][1], built["coords"][0], built["coords"][2]]
+    with pytest.raises(ValueError, match="the FMU needs low_re"):
+        fmu_build.build(built["codegen"], wrong, tmp_path)
 
 
 def test_purcell_in_libcosimpy_matches_python(built):

@@ -21,7 +21,9 @@ void instance_message(Instance *c, int status, const char *fmt, ...)
     va_start(ap, fmt);
     vsnprintf(msg, sizeof msg, fmt, ap);
     va_end(ap);
-    c->log(c, status, status == STATUS_OK ? "logEvents" : "logStatusError", msg);
+    c->log(c, status,
+           status == STATUS_OK ? "logEvents" : status == STATUS_WARNING ? "logStatusWarning" : "logStatusError",
+           msg);
 }
 
 static void model_logger(void *env, int is_error, const char *message)
@@ -88,7 +90,8 @@ int instance_set_logging(Instance *c, int on, size_t n, const char *const catego
     size_t i;
     if (n > 0 && !categories) return instance_fail(c);
     for (i = 0; i < n; ++i)
-        if (!categories[i] || (strcmp(categories[i], "logEvents") && strcmp(categories[i], "logStatusError"))) {
+        if (!categories[i] || (strcmp(categories[i], "logEvents") && strcmp(categories[i], "logStatusWarning") &&
+                               strcmp(categories[i], "logStatusError"))) {
             instance_message(c, STATUS_ERROR, "Unknown log category %s", categories[i] ? categories[i] : "(null)");
             return instance_fail(c);
         }
@@ -98,7 +101,14 @@ int instance_set_logging(Instance *c, int on, size_t n, const char *const catego
 
 int instance_exit_initialization(Instance *c)
 {
+    const char *name;
+    double table;
     if (swimmer_validate(&c->data, model_logger, c) != 0) return instance_fail(c);
+    if (!swimmer_frame_table_matches(&c->data, &name, &table))
+        instance_message(c, STATUS_WARNING,
+                         "x_opt, y_opt, theta_opt are NaN: this FMU's optimized-frame table is for %s = %g, "
+                         "not %g; rebuild the FMU with the pipeline for that value",
+                         name, table, c->data.regime == 1 ? c->data.drag_ratio : c->data.aspect_ratio);
     swimmer_initialize(&c->data, c->data.time);
     c->state = StepComplete;
     return 0;

@@ -26,7 +26,7 @@ typedef enum {
 #define MASK_Terminate (StepComplete | Failed)
 #define MASK_FMUState ANY_STATE
 
-/* status: 0 ok, 3 error (FMI 2 and 3 share these codes for OK and Error) */
+/* status: 0 ok, 1 warning, 3 error (FMI 2 and 3 share these codes) */
 struct Instance;
 typedef void (*instance_log)(const struct Instance *c, int status, const char *category, const char *message);
 
@@ -47,7 +47,7 @@ typedef struct {
     SwimmerData data;
 } Snapshot;
 
-enum { STATUS_OK = 0, STATUS_ERROR = 3 };
+enum { STATUS_OK = 0, STATUS_WARNING = 1, STATUS_ERROR = 3 };
 
 Instance *instance_new(const char *name, const char *token, instance_log log, void (*logger)(void), void *env,
                        int logging);

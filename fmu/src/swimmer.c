@@ -260,13 +260,23 @@ int swimmer_step(SwimmerData *d, double h, swimmer_logger log, void *env)
     return 0;
 }
 
+int swimmer_frame_table_matches(const SwimmerData *d, const char **name, double *table_value)
+{
+    const double value = d->regime == 1 ? d->drag_ratio : d->aspect_ratio;
+    const double table = d->regime == 1 ? BETA_DRAG_RATIO : BETA_ASPECT_RATIO;
+    if (name) *name = d->regime == 1 ? "drag_ratio" : "aspect_ratio";
+    if (table_value) *table_value = table;
+    return fabs(value - table) <= 1e-12 * table;
+}
+
 int swimmer_outputs(const SwimmerData *d, double xi[3], double opt[3])
 {
     double beta[3];
     const int table = d->regime == 1 ? 0 : (d->added_mass == 1 ? 1 : 2);
     int i, ok = xi_at(d, d->time, d->state, xi);
     if (ok != 0) xi[0] = xi[1] = xi[2] = NAN;
-    if (beta_table_eval(table, d->state[0], d->state[1], beta) != 0) {
+    if (!swimmer_frame_table_matches(d, NULL, NULL) ||
+        beta_table_eval(table, d->state[0], d->state[1], beta) != 0) {
         opt[0] = opt[1] = opt[2] = NAN;
         return -1;
     }

@@ -32,7 +32,11 @@ void swimmer_initialize(SwimmerData *d, double start_time);
 /* Advance to time + h, landing exactly on it. On error (non-finite input, singular shape,
  * step-size underflow) logs, leaves d unchanged and returns -1. */
 int swimmer_step(SwimmerData *d, double h, swimmer_logger log, void *env);
-/* Outputs at the current state: xi[3], and the optimized frame pose opt[3]. Returns 0/-1. */
+/* Outputs at the current state: xi[3], and the optimized frame pose opt[3]. Returns 0/-1.
+ * opt is NaN when the embedded optimized-frame table is for another swimmer (see below). */
 int swimmer_outputs(const SwimmerData *d, double xi[3], double opt[3]);
+/* 1 if the optimized-frame table of the regime was computed for this drag ratio (low Re) or
+ * aspect ratio (high Re), else 0 with *name and *table_value saying which value it was for. */
+int swimmer_frame_table_matches(const SwimmerData *d, const char **name, double *table_value);
 
 #endif
