@@ -13,13 +13,10 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from swimgeom.derivation.parameters import canonical  # noqa: E402
+
 ROWS = ("x", "y", "θ")
 FIELD = {k: rf"$\vec{{A}}^{{{s}}}$" for k, s in zip(ROWS, ("x", "y", r"\theta"), strict=True)}
-REGIME_TITLE = {
-    "low_re": "low Re (RFT, r = 2)",
-    "high_re": "high Re (ideal fluid, a/b = 10)",
-    "high_re_potential_flow": "high Re, potential-flow rotational added mass",
-}
 STYLE = {
     "font.size": 9,
     "axes.titlesize": 9,
@@ -33,6 +30,18 @@ STYLE = {
     "figure.constrained_layout.use": True,
 }
 plt.rcParams.update(STYLE)
+
+
+def regime_title(data) -> str:
+    """The swimmer a results file was made for, from the regime and parameters it records (a
+    loaded .npz or JSON dict), e.g. 'low Re (RFT, r = 2)', 'high Re (ideal fluid, a/b = 10)'."""
+    regime, params = str(data["regime"]), data["parameters"]
+    p = canonical(regime, **(params if isinstance(params, dict) else json.loads(str(params))))
+    if regime == "low_re":
+        model = "RFT" if p["drag_model"] == "rft" else "kinematic snake"
+        return f"low Re ({model}, r = {p['drag_ratio']:g})"
+    mass = {"paper": "", "potential_flow": ", potential-flow M_θ", "none": ", no added mass"}
+    return f"high Re (ideal fluid, a/b = {p['aspect_ratio']:g}{mass[p['added_mass']]})"
 
 
 def log_to(snakemake) -> None:

@@ -2,22 +2,20 @@
 
 from swimgeom.figures.common import (
     FIELD,
-    REGIME_TITLE,
     height_map,
     load,
     log_to,
     plt,
+    regime_title,
     save,
     shape_axes,
 )
 
 log_to(snakemake)
 fig, axes = plt.subplots(1, 2, figsize=(9, 3.8))
-for ax, label, regime, path in zip(
-    axes, "ab", snakemake.params.regimes, snakemake.input.fields, strict=True
-):
+for ax, label, path in zip(axes, "ab", snakemake.input.fields, strict=True):
     f = load(path)
     height_map(ax, f["alpha"], f["curl_original"][..., 2], "curl " + FIELD["θ"] + " (rad⁻¹)")
-    shape_axes(ax, float(f["alpha"][-1]), f"({label}) {REGIME_TITLE[regime]}")
+    shape_axes(ax, float(f["alpha"][-1]), f"({label}) {regime_title(f)}")
 fig.suptitle("θ height functions")
 save(fig, snakemake.output)

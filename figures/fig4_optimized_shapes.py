@@ -2,13 +2,11 @@
 
 import numpy as np
 
-from swimgeom.figures.common import REGIME_TITLE, load_json, log_to, plt, save
+from swimgeom.figures.common import load_json, log_to, plt, regime_title, save
 
 log_to(snakemake)
 fig, axes = plt.subplots(2, 2, figsize=(8, 8))
-for row, (regime, path) in enumerate(
-    zip(snakemake.params.regimes, snakemake.input.shapes, strict=True)
-):
+for row, path in enumerate(snakemake.input.shapes):
     data = load_json(path)
     shapes = data["shapes"][1:]
     for col, frame in enumerate(("original", "optimized")):
@@ -40,7 +38,7 @@ for row, (regime, path) in enumerate(
         ax.set_aspect("equal")
         ax.set_xlim(-1.0 if col == 0 else -0.6, 0.6)
         ax.axis("off")
-        ax.set_title(f"{frame} coordinates — {REGIME_TITLE[regime]}")
+        ax.set_title(f"{frame} coordinates — {regime_title(data)}")
 fig.suptitle(
     "Swimmer at five shapes with θ = 0: middle links aligned (left); mean-orientation lines "
     "(dashed, through the centre of mass) aligned in optimized coordinates (right)",

@@ -2,29 +2,27 @@
 
 from swimgeom.figures.common import (
     FIELD,
-    REGIME_TITLE,
     ROWS,
     height_map,
     load,
     log_to,
     plt,
     quiver_field,
+    regime_title,
     save,
     shape_axes,
 )
 
 log_to(snakemake)
 fig, axes = plt.subplots(4, 3, figsize=(11, 13.5))
-for block, (regime, path) in enumerate(
-    zip(snakemake.params.regimes, snakemake.input.fields, strict=True)
-):
+for block, path in enumerate(snakemake.input.fields):
     f = load(path)
     alpha = f["alpha"]
     w = float(alpha[-1])
     for k in range(3):
         ax = axes[2 * block, k]
         quiver_field(ax, alpha, f["fields_optimized"][..., k, :], max(1, len(alpha) // 16))
-        shape_axes(ax, w, f"{FIELD[ROWS[k]]} optimized — {REGIME_TITLE[regime]}")
+        shape_axes(ax, w, f"{FIELD[ROWS[k]]} optimized — {regime_title(f)}")
         ax = axes[2 * block + 1, k]
         unit = "rad⁻¹" if k == 2 else "body lengths rad⁻²"
         height_map(ax, alpha, f["curl_optimized"][..., k], f"curl {FIELD[ROWS[k]]} ({unit})")

@@ -4,7 +4,16 @@ import csv
 
 import numpy as np
 
-from swimgeom.figures.common import REGIME_TITLE, height_map, load, log_to, plt, save, shape_axes
+from swimgeom.figures.common import (
+    height_map,
+    load,
+    load_json,
+    log_to,
+    plt,
+    regime_title,
+    save,
+    shape_axes,
+)
 
 log_to(snakemake)
 inp, par = snakemake.input, snakemake.params
@@ -23,9 +32,9 @@ shape_axes(
     axes[0],
     float(f["alpha"][-1]),
     f"(a) clockwise Purcell squares, a = {', '.join(f'{a:g}' for a in par.squares)} rad"
-    f" — {REGIME_TITLE[par.regimes[0]]}",
+    f" — {regime_title(f)}",
 )
-for ax, label, regime, path in zip(axes[1:], "bc", par.regimes, inp.sweeps, strict=True):
+for ax, label, path, summary in zip(axes[1:], "bc", inp.sweeps, inp.summaries, strict=True):
     with open(path) as fh:
         rows = list(csv.DictReader(fh))
     col = {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
@@ -44,6 +53,6 @@ for ax, label, regime, path in zip(axes[1:], "bc", par.regimes, inp.sweeps, stri
     ax.axhline(0, color="k", lw=0.5)
     ax.set_xlabel("Purcell amplitude a (rad)")
     ax.set_ylabel("net x displacement per cycle (body lengths)")
-    ax.set_title(f"({label}) {REGIME_TITLE[regime]}")
+    ax.set_title(f"({label}) {regime_title(load_json(summary))}")
     ax.legend(fontsize=7)
 save(fig, snakemake.output)

@@ -4,13 +4,13 @@ import numpy as np
 
 from swimgeom.figures.common import (
     FIELD,
-    REGIME_TITLE,
     height_map,
     load,
     load_json,
     log_to,
     plt,
     quiver_field,
+    regime_title,
     save,
     shape_axes,
 )
@@ -47,7 +47,7 @@ for ax in axes:
     ax.plot([-lim, lim, lim, -lim, -lim], [-lim, -lim, lim, lim, -lim], ":", color="C2", lw=0.8)
 axes[1].legend(fontsize=7, loc="lower left")
 fig.suptitle(
-    f"Optimal strokes — {REGIME_TITLE['low_re']}; best circle Δx/S = "
+    f"Optimal strokes — {regime_title(opt)}; best circle Δx/S = "
     f"{opt['comparison']['best_circle']['efficiency']:.4f}, best Purcell square "
     f"{opt['comparison']['best_purcell_square']['efficiency']:.4f}"
 )

@@ -3,12 +3,12 @@
 import numpy as np
 
 from swimgeom.figures.common import (
-    REGIME_TITLE,
     height_map,
     load,
     load_json,
     log_to,
     plt,
+    regime_title,
     save,
     shape_axes,
 )
@@ -30,6 +30,6 @@ for name, color, ls, label in (
         s[:, 0], s[:, 1], color=color, ls=ls, lw=2, label=f"{label}: Δx/S = {o['efficiency']:.4f}"
     )
     ax.annotate("", xy=s[8], xytext=s[0], arrowprops={"arrowstyle": "-|>", "color": color})
-shape_axes(ax, w, f"Optimal strokes — {REGIME_TITLE['high_re']}")
+shape_axes(ax, w, f"Optimal strokes — {regime_title(opt)}")
 ax.legend(fontsize=7, loc="lower left")
 save(fig, snakemake.output)

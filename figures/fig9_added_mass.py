@@ -2,11 +2,11 @@
 
 from swimgeom.figures.common import (
     FIELD,
-    REGIME_TITLE,
     height_map,
     load,
     log_to,
     plt,
+    regime_title,
     save,
     shape_axes,
 )
@@ -41,5 +41,5 @@ height_map(
     "difference (b) − (a) (rad⁻¹)",
 )
 shape_axes(axes[2], w, "(c) difference (own colour scale)")
-fig.suptitle(f"Rotational added mass and the θ height function — {REGIME_TITLE['high_re']}")
+fig.suptitle(f"Rotational added mass and the θ height function — {regime_title(paper)}")
 save(fig, snakemake.output)

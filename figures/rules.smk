@@ -36,8 +36,6 @@ rule fig2_connection_fields:
         "logs/benchmarks/figures/fig2_connection_fields.tsv"
     conda:
         "../workflow/envs/swimgeom.yaml"
-    params:
-        regimes=REGIMES,
     script:
         "fig2_connection_fields.py"
 
@@ -59,8 +57,6 @@ rule fig3_theta_height:
         "logs/benchmarks/figures/fig3_theta_height.tsv"
     conda:
         "../workflow/envs/swimgeom.yaml"
-    params:
-        regimes=REGIMES,
     script:
         "fig3_theta_height.py"
 
@@ -82,8 +78,6 @@ rule fig4_optimized_shapes:
         "logs/benchmarks/figures/fig4_optimized_shapes.tsv"
     conda:
         "../workflow/envs/swimgeom.yaml"
-    params:
-        regimes=REGIMES,
     script:
         "fig4_optimized_shapes.py"
 
@@ -105,8 +99,6 @@ rule fig5_optimized_fields:
         "logs/benchmarks/figures/fig5_optimized_fields.tsv"
     conda:
         "../workflow/envs/swimgeom.yaml"
-    params:
-        regimes=REGIMES,
     script:
         "fig5_optimized_fields.py"
 
@@ -116,6 +108,7 @@ rule fig6_purcell:
         code="figures/common.py",
         fields=["results/low_re/fields.npz"],
         sweeps=expand("results/{regime}/purcell_sweep.csv", regime=REGIMES),
+        summaries=expand("results/{regime}/summary.json", regime=REGIMES),
     output:
         report(
             "results/figures/fig6_purcell.png",
@@ -130,7 +123,6 @@ rule fig6_purcell:
     conda:
         "../workflow/envs/swimgeom.yaml"
     params:
-        regimes=REGIMES,
         squares=config["figures"]["purcell_squares"],
     script:
         "fig6_purcell.py"

@@ -137,8 +137,9 @@ def run_fields(
 def run_shapes(regime: str, params: dict, coords: OptimizedCoordinates, shapes, out: Path) -> None:
     """Link end points at given shapes, in the middle-link frame and in the optimized frame.
 
-    JSON: {"half_length", "shapes": [{"alpha", "original": {links, com, mean_angle},
-    "optimized": {...}, "frame": h}]}; links are [[x0, y0], [x1, y1]] per link, tail first.
+    JSON: {"regime", "parameters", "half_length", "shapes": [{"alpha", "original": {links,
+    com, mean_angle}, "optimized": {...}, "frame": h}]}; links are [[x0, y0], [x1, y1]] per
+    link, tail first.
     The optimized view places the optimized frame at the origin with θ = 0.
     """
     numeric = numeric_swimmer(regime, **params)
@@ -173,7 +174,8 @@ def run_shapes(regime: str, params: dict, coords: OptimizedCoordinates, shapes, 
             }
         )
     out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps({"half_length": half, "shapes": items}, indent=1) + "\n")
+    record = {"regime": regime, "parameters": params, "half_length": half, "shapes": items}
+    out.write_text(json.dumps(record, indent=1) + "\n")
     progress(f"{regime}: wrote {out} ({len(items)} shapes)")
 
 

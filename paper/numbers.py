@@ -5,11 +5,15 @@ from pathlib import Path
 
 import numpy as np
 
+from swimgeom.derivation.parameters import canonical
+
 inp = snakemake.input
 out = {"cases": {}}
 for path, coords in zip(inp.summaries, inp.coordinates, strict=True):
     summary = json.loads(Path(path).read_text())
     case = Path(path).parent.name
+    # every parameter of the swimmer, defaults filled in: the text quotes them too
+    summary["parameters"] = canonical(summary["regime"], **summary["parameters"])
     with np.load(coords) as f:
         summary["coordinates_check"] = json.loads(str(f["check"]))
         summary["grid_points"] = len(f["alpha"])

@@ -50,12 +50,12 @@ derived symbolically from the link poses $g_i (r)$ as
 $hat(xi)_i = g_i^(-1) hat(xi) g_i + g_i^(-1) dot(g)_i$.
 
 *Low Reynolds number.* Resistive force theory gives each link the drag tensor
-$T_i = "diag"(k L, r k L, r k L^3 slash 3)$ (paper eqs. 3–5, drag ratio $r = 2$). The net
+$T_i = "diag"(k L, r k L, r k L^3 slash 3)$ (paper eqs. 3–5, drag ratio $r = #low.parameters.drag_ratio$). The net
 force on the swimmer is $F = sum_i J_i^T T_i J_i mat(xi; dot(r)) = Omega mat(xi; dot(r))$: the
 force maps are the transposes of the velocity Jacobians. $F = 0$ gives
 $ xi = -A(r) dot(r), quad A = Omega_(11)^(-1) Omega_(12). $
 
-*High Reynolds number.* Each elliptical link ($a = L$, $b = L slash 10$) carries the added
+*High Reynolds number.* Each elliptical link ($a = L$, $b = L slash #high.parameters.aspect_ratio$) carries the added
 mass $"diag"(rho pi b^2, rho pi a^2, M_theta)$ plus its own inertia at the fluid density
 ($m = rho pi a b$, $I = m (a^2 + b^2) slash 4$). The mass matrix
 $MM = sum_i J_i^T (I_i + cal(M)_i) J_i$ has the structure of eq. 14, so $A = II^(-1) (II A)$

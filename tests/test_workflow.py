@@ -9,6 +9,7 @@ import signal
 import subprocess
 import sys
 import time
+import zipfile
 from pathlib import Path
 
 import pytest
@@ -120,3 +121,27 @@ def test_killed_run_restarts_to_the_same_manifest(clean_run, tmp_path):
     assert (other / "results/MANIFEST.sha256").read_text() == (
         repo / "results/MANIFEST.sha256"
     ).read_text()
+
+
+def test_changing_a_swimmer_parameter_carries_through_to_fmu_and_paper(clean_run, tmp_path):
+    """Last in this module (it changes the clean run's results): a researcher's drag ratio of 3
+    reruns the low-Re branch only, the FMU is rebuilt for it and passes its checks, and the
+    numbers the paper quotes say r = 3."""
+    repo, _ = clean_run
+    change = tmp_path / "r3.yaml"
+    change.write_text(
+        "regimes:\n  low_re:\n    length: 1\n    drag_ratio: 3\n    drag_coefficient: 1\n"
+    )
+    extra = ("--configfile", "config/ci.yaml", str(change))
+    planned = run(repo, "-n", *extra)
+    outputs = " ".join(re.findall(r"^\s+output: (.+)$", planned.stdout + planned.stderr, re.M))
+    assert "results/low_re/" in outputs and "results/high_re/" not in outputs
+    run(repo, *extra)
+    numbers = json.loads((repo / "results/paper/numbers.json").read_text())
+    assert numbers["cases"]["low_re"]["parameters"]["drag_ratio"] == 3.0
+    assert numbers["cases"]["high_re"]["parameters"]["aspect_ratio"] == 10.0
+    with zipfile.ZipFile(repo / "results/fmu/ThreeLinkSwimmer.fmu") as fmu:
+        md = fmu.read("modelDescription.xml").decode()
+    assert re.search(r'name="drag_ratio"[^>]*>\s*<Real start="3.0"/>', md)
+    checks = json.loads((repo / "results/fmu/checks.json").read_text())
+    assert checks["ThreeLinkSwimmer.fmu"]["purcell"]["low_re"]["max_abs_difference"] < 1e-8
