@@ -40,8 +40,9 @@ for row, path in enumerate(snakemake.input.shapes):
         ax.axis("off")
         ax.set_title(f"{frame} coordinates — {regime_title(data)}")
 fig.suptitle(
-    "Swimmer at five shapes with θ = 0: middle links aligned (left); mean-orientation lines "
-    "(dashed, through the centre of mass) aligned in optimized coordinates (right)",
+    f"Swimmer at {len(shapes)} shapes with θ = 0: middle links aligned (left); "
+    "mean-orientation lines (dashed, through the centre of mass) aligned in optimized "
+    "coordinates (right)",
     fontsize=8,
 )
 save(fig, snakemake.output)
