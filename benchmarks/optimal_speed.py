@@ -30,7 +30,7 @@ def main() -> None:
     print(
         f"low-Re speed-optimal stroke from cold: {total:.2f} s (target ≤ 30 s; model + table "
         f"{t_table:.2f} s, {len(optimal.starts(4, 1.0))} starts {run['wall_time']:.2f} s, "
-        f"{run['iterations']} iterations); exact Δx/S = {exact['efficiency']:.5f}"
+        f"{run['iterations']} iterations); exact d/S = {exact['efficiency']:.5f}"
     )
     p = run["coefficients"].ravel()
     reps = 200

@@ -26,8 +26,8 @@ height_map(axes[1], alpha, f["curl_optimized"][..., 0], "x height, optimized (bo
 axes[1].contour(alpha, alpha, f["curl_optimized"][..., 0], levels=12, colors="0.3", linewidths=0.4)
 shape_axes(axes[1], w, "(b) on the x height-function contours")
 styles = {
-    "efficiency": ("k", "-", "speed-optimal (max Δx/S)"),
-    "max_displacement": ("C2", "--", f"max Δx, |α| ≤ {opt['joint_limit']:g} rad"),
+    "efficiency": ("k", "-", "speed-optimal (max d/S)"),
+    "max_displacement": ("C2", "--", f"max displacement, |α| ≤ {opt['joint_limit']:g} rad"),
 }
 for ax in axes:
     for name, (color, ls, label) in styles.items():
@@ -39,7 +39,7 @@ for ax in axes:
             color=color,
             ls=ls,
             lw=2,
-            label=f"{label}: Δx/S = {o['efficiency']:.4f}"
+            label=f"{label}: d/S = {o['efficiency']:.4f}"
             + (" (pinched)" if o["pinched"] else " (convex)"),
         )
         ax.annotate("", xy=s[8], xytext=s[0], arrowprops={"arrowstyle": "-|>", "color": color})
@@ -47,7 +47,7 @@ for ax in axes:
     ax.plot([-lim, lim, lim, -lim, -lim], [-lim, -lim, lim, lim, -lim], ":", color="C2", lw=0.8)
 axes[1].legend(fontsize=7, loc="lower left")
 fig.suptitle(
-    f"Optimal strokes — {regime_title(opt)}; best circle Δx/S = "
+    f"Optimal strokes — {regime_title(opt)}; best circle d/S = "
     f"{opt['comparison']['best_circle']['efficiency']:.4f}, best Purcell square "
     f"{opt['comparison']['best_purcell_square']['efficiency']:.4f}"
 )

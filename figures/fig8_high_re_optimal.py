@@ -27,7 +27,7 @@ for name, color, ls, label in (
     o = opt["objectives"][name]
     s = np.array(o["samples"] + o["samples"][:1])
     ax.plot(
-        s[:, 0], s[:, 1], color=color, ls=ls, lw=2, label=f"{label}: Δx/S = {o['efficiency']:.4f}"
+        s[:, 0], s[:, 1], color=color, ls=ls, lw=2, label=f"{label}: d/S = {o['efficiency']:.4f}"
     )
     ax.annotate("", xy=s[8], xytext=s[0], arrowprops={"arrowstyle": "-|>", "color": color})
 shape_axes(ax, w, f"Optimal strokes — {regime_title(opt)}")

@@ -312,8 +312,8 @@ def run_optimal_strokes(
         )
         rate = run["evaluations"] / run["wall_time"]
         progress(
-            f"{regime}: {name}: Δx = {objectives[name]['dx']:.5f}, "
-            f"Δx/S = {objectives[name]['efficiency']:.5f} (estimate {est['efficiency']:.5f}), "
+            f"{regime}: {name}: d = {objectives[name]['distance']:.5f}, "
+            f"d/S = {objectives[name]['efficiency']:.5f} (estimate {est['efficiency']:.5f}), "
             f"{run['iterations']} iterations, {run['wall_time']:.2f} s, "
             f"{rate:.0f} objective+gradient evaluations/s"
         )

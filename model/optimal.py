@@ -3,10 +3,11 @@
 Cost: the metric path length S = ∮ √(ṙᵀ M(r) ṙ) dt, M the dissipated-power metric (low Re) or
 the reduced kinetic-energy metric (high Re) from the derivation. Executed at constant metric
 speed (the optimal pacing), a stroke of period T costs power P = (S/T)² and moves at
-U = Δx/T, so at fixed power U = √P · Δx/S, and the Lighthill-type efficiency
-P_tow/P = c_tow U²/P = c_tow (Δx/S)² with c_tow the longitudinal resistance (low Re) or mass
-(high Re) of the straight swimmer. Maximising Δx/S therefore maximises both; that ratio is
-the ``efficiency`` reported, and c_tow (Δx/S)² the dimensionless one.
+U = d/T (d the net translation per cycle, below), so at fixed power U = √P · d/S, and the
+Lighthill-type efficiency P_tow/P = c_tow U²/P = c_tow (d/S)² with c_tow the longitudinal
+resistance (low Re) or mass (high Re) of the straight swimmer. Maximising d/S therefore
+maximises both; that ratio is the ``efficiency`` reported, and c_tow (d/S)² the dimensionless
+one. The optimizer maximises its estimate Δx/S.
 
 Strokes are Fourier series r(t) = c₀ + Σₖ aₖ cos 2πkt + bₖ sin 2πkt, period 1. Δx is
 estimated from the optimized-coordinate total height function DA'_x, Δx ≈ ∬ DA'_x (signed
@@ -15,6 +16,10 @@ Ramasamy–Hatton variational gradient is δΔx = ∮ DA'_x (δr₁ ṙ₂ − �
 the stroke's normal) and δS = ∮ [ṙᵀM δṙ + ½ ṙᵀ(∂M·δr) ṙ] / √(ṙᵀMṙ) dt with exact ∂M. Joint
 limits |α_i(t)| ≤ bound are linear constraints on the coefficients (SLSQP). Every reported
 optimum is then re-evaluated by exact SE(2) integration in the optimized frame.
+
+Exact figures use d = |(Δx, Δy)|, the net translation per cycle: for a stroke with no net
+rotation it does not depend on where on the loop the cycle starts, whereas Δx and Δy rotate
+with that start phase (by up to ~1 % for these strokes). The reported ``efficiency`` is d/S.
 """
 
 import time
@@ -136,11 +141,13 @@ def path_length(numeric, stroke, n: int = 1024) -> float:
 
 
 def exact_evaluation(numeric, coords, stroke, tol: float) -> dict:
-    """Exact SE(2) displacement of the optimized frame per cycle, path length, efficiency."""
+    """Exact SE(2) displacement of the optimized frame per cycle (start frame), its length d,
+    path length S, and efficiency d/S (see the module docstring)."""
     res = gait.integrate(coords.body_velocity(numeric), stroke, tol=tol)
     s = path_length(numeric, stroke)
     dx, dy, dth = (float(v) for v in res.displacement)
-    return {"dx": dx, "dy": dy, "dtheta": dth, "pathlength": s, "efficiency": dx / s}
+    d = float(np.hypot(dx, dy))
+    return {"dx": dx, "dy": dy, "dtheta": dth, "distance": d, "pathlength": s, "efficiency": d / s}
 
 
 def starts(order: int, scale: float) -> list[np.ndarray]:

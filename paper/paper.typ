@@ -119,19 +119,21 @@ estimate in original coordinates is within #pct(low.max_rel_error_cbvi_original)
 = Optimal strokes
 
 The paper explains Tam and Hosoi's low-Re optimum and Kanso's high-Re ellipses with the height
-functions but computes no optimum; we do. A stroke executed at constant metric speed has power
-$P = (S slash T)^2$ and speed $U = Delta x slash T$, where $S = integral.cont sqrt(dot(r)^T M dot(r)) dif t$
-is the path length in the dissipated-power (low Re) or kinetic-energy (high Re) metric $M$ from
-the derivation. At fixed power $U = sqrt(P) Delta x slash S$, and the towed-swimmer efficiency is
-$c_"tow" (Delta x slash S)^2$, so both are maximised by maximising $Delta x slash S$. Strokes are
-Fourier series of order #S.low_re.order\; $Delta x$ is estimated from the optimized total height
-function, the gradient is the Ramasamy–Hatton variational one, and every optimum is
-re-integrated exactly on $S E(2)$.
+functions but computes no optimum; we do. Let $d = |(Delta x, Delta y)|$ be the net translation
+per cycle: for a stroke without net rotation it does not depend on where on the loop the cycle
+starts, while $Delta x$ and $Delta y$ in the start frame rotate with that phase. A stroke executed at constant metric speed has power $P = (S slash T)^2$ and speed
+$U = d slash T$, where $S = integral.cont sqrt(dot(r)^T M dot(r)) dif t$ is the path length in
+the dissipated-power (low Re) or kinetic-energy (high Re) metric $M$ from the derivation. At
+fixed power $U = sqrt(P) d slash S$, and the towed-swimmer efficiency is $c_"tow" (d slash S)^2$,
+so both are maximised by maximising $d slash S$. Strokes are Fourier series of order
+#S.low_re.order\; $d$ is estimated by $Delta x$ from the optimized total height function, the
+gradient is the Ramasamy–Hatton variational one, and every optimum is re-integrated exactly on
+$S E(2)$.
 
 #let so = S.low_re
 #let sh = S.high_re
-At low Re the speed-optimal stroke reaches $Delta x slash S = #r(so.efficiency.efficiency, d: 4)$
-($Delta x = #r(so.efficiency.dx, d: 4)$ body lengths per cycle, net rotation
+At low Re the speed-optimal stroke reaches $d slash S = #r(so.efficiency.efficiency, d: 4)$
+($d = #r(so.efficiency.distance, d: 4)$ body lengths per cycle, net rotation
 #r(so.efficiency.dtheta, d: 6)) against #r(so.best_circle.efficiency, d: 4) for the best circle and
 #r(so.best_purcell_square.efficiency, d: 4) for the best Purcell square; the height-function
 estimate was #r(so.efficiency.estimate.efficiency, d: 4). Its dimensionless efficiency is
@@ -139,9 +141,9 @@ estimate was #r(so.efficiency.estimate.efficiency, d: 4). Its dimensionless effi
 centre, like Tam and Hosoi's.] else [Unlike Tam and Hosoi's "peanut" it is convex: with
 resistive force theory and no hydrodynamic coupling, the optimum is a rounded oblong.]
 Within joint limits $|alpha_i| <= #so.joint_limit$ rad, the stroke of largest displacement
-($Delta x = #r(so.max_displacement.dx, d: 4)$) #if so.max_displacement.pinched [is pinched,
+($d = #r(so.max_displacement.distance, d: 4)$) #if so.max_displacement.pinched [is pinched,
 bending inwards where the x height function turns positive] else [is convex] (@fig7). At high Re
-the optimum reaches $Delta x slash S = #r(sh.efficiency.efficiency, d: 4)$ and the best ellipse
+the optimum reaches $d slash S = #r(sh.efficiency.efficiency, d: 4)$ and the best ellipse
 #r(sh.best_ellipse.efficiency, d: 4): Kanso's restriction to ellipses costs little. As the paper
 says of Kanso's ellipses, our best ellipse is aligned with the well of the x height function:
 its major axis lies at #r(sh.best_ellipse.principal_axes.tilt_deg, d: 0)° from the $alpha_1$

@@ -56,6 +56,24 @@ def test_optimum_beats_circles_and_squares(low_re):
             assert optimal.exact_evaluation(n, coords, stroke, 1e-9)["efficiency"] < best
 
 
+def test_reported_figures_do_not_depend_on_the_start_phase(low_re):
+    """d = |(Δx, Δy)| and d/S are the same wherever on the loop the cycle starts; Δx is not."""
+    n, coords, _, run = low_re
+    stroke = optimal.to_stroke(run["coefficients"])
+    k = np.arange(1, len(stroke.cos) + 1)[:, None]
+    figures = []
+    for shift in (0.0, 0.15, 0.3):
+        ph = 2 * np.pi * k * shift  # r(t + shift): rotate each harmonic's (cos, sin) pair
+        cos = stroke.cos * np.cos(ph) + stroke.sin * np.sin(ph)
+        sin = stroke.sin * np.cos(ph) - stroke.cos * np.sin(ph)
+        shifted = strokes.Fourier(stroke.mean, cos, sin)
+        figures.append(optimal.exact_evaluation(n, coords, shifted, 1e-11))
+    for f in figures[1:]:
+        assert f["distance"] == pytest.approx(figures[0]["distance"], rel=1e-8)
+        assert f["efficiency"] == pytest.approx(figures[0]["efficiency"], rel=1e-8)
+    assert max(f["dx"] for f in figures) - min(f["dx"] for f in figures) > 1e-5
+
+
 def test_local_optimality(low_re):
     _, _, objective, run = low_re
     p = run["coefficients"].ravel()
