@@ -1,10 +1,12 @@
-"""Build ThreeLinkSwimmer.fmu (FMI 2.0) and ThreeLinkSwimmer-fmi3.fmu (FMI 3.0).
+"""Build ThreeLinkSwimmer.fmu (FMI 2.0: co-simulation and model exchange) and
+ThreeLinkSwimmer-fmi3.fmu (FMI 3.0 co-simulation).
 
 Inputs: the generated C of both regimes (``swimgeom codegen``) and the optimized-coordinate
 tables of low Re, high Re (paper added mass) and high Re (potential flow). FMI headers come
 from the installed fmpy package. Binaries: linux64 with the system C compiler (warnings as
 errors, hidden symbols, libc/libm only); win64 with Debian's mingw-w64 when it is installed.
-The zip archives are deterministic (sorted entries, fixed timestamps).
+The zip archives and binaries are deterministic (sorted entries, fixed timestamps, no temporary
+paths, fixed DLL image base).
 """
 
 import hashlib

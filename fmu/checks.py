@@ -2,7 +2,8 @@
 
 ``run_checks`` writes a JSON report (and fails loudly if any check fails): fmpy's validator,
 fmutool's conformity check (fmu-manipulation-toolbox), and a Purcell cycle simulated in fmpy
-compared with the Python model's exact displacement.
+compared with the Python model's exact displacement (co-simulation, and model exchange where the
+FMU provides it).
 """
 
 import json
@@ -31,15 +32,20 @@ def fmutool_check(fmu: Path) -> tuple[bool, str]:
     return ok, text
 
 
-def simulate_purcell(fmu: Path, regime: int, amplitude: float, step: float = 0.01, **start) -> dict:
+def simulate_purcell(
+    fmu: Path, regime: int, amplitude: float, step: float = 0.01, kind="CoSimulation", **start
+) -> dict:
+    """One Purcell cycle in fmpy: co-simulation at communication step ``step``, or model
+    exchange (``kind="ModelExchange"``, fmpy's CVode at relative tolerance 1e-10)."""
     values = {"regime": regime, "gait": 1, "gait_amplitude": amplitude, "gait_period": 1.0, **start}
+    solver = {"relative_tolerance": 1e-10} if kind == "ModelExchange" else {"step_size": step}
     r = fmpy.simulate_fmu(
         str(fmu),
         start_values=values,
         stop_time=1.0,
-        step_size=step,
         output_interval=step,
-        fmi_type="CoSimulation",
+        fmi_type=kind,
+        **solver,
     )
     return {name: float(r[name][-1]) for name in ("x", "y", "theta", "x_opt", "y_opt", "theta_opt")}
 
@@ -69,15 +75,17 @@ def run_checks(fmus: list[Path], out: Path, amplitude: float = 1.0) -> dict:
         ok, _ = fmutool_check(fmu)
         sims = {}
         params = start_parameters(fmu)
+        md = fmpy.read_model_description(str(fmu))
+        kinds = {"CoSimulation": 1e-8, **({"ModelExchange": 1e-7} if md.modelExchange else {})}
         for regime in REGIMES:
-            got = simulate_purcell(fmu, regime, amplitude)
             ref = python_purcell(regime, amplitude, **params[regime])
-            err = max(abs(got[k] - v) for k, v in zip(("x", "y", "theta"), ref, strict=True))
-            sims[REGIMES[regime]] = {"fmu": got, "python": ref, "max_abs_difference": err}
-            if err > 1e-8:
-                failures.append(
-                    f"{fmu.name} {REGIMES[regime]}: Purcell displacement differs by {err:.3g}"
-                )
+            for kind, tol in kinds.items():
+                got = simulate_purcell(fmu, regime, amplitude, kind=kind)
+                err = max(abs(got[k] - v) for k, v in zip(("x", "y", "theta"), ref, strict=True))
+                key = REGIMES[regime] + ("" if kind == "CoSimulation" else "_model_exchange")
+                sims[key] = {"fmu": got, "python": ref, "max_abs_difference": err}
+                if err > tol:
+                    failures.append(f"{fmu.name} {key}: Purcell displacement differs by {err:.3g}")
         report[fmu.name] = {"validate_fmu": problems, "fmutool_check": ok, "purcell": sims}
         if problems:
             failures.append(f"{fmu.name}: fmpy.validate_fmu: {problems}")

@@ -40,10 +40,14 @@ warning saying which value the table is for: rebuild the FMU with the pipeline f
 (a, a) &rarr; (a, -a) &rarr; (-a, -a) &rarr; (-a, a), each edge a quarter period; the ellipse is
 alpha1 = A1 cos(2 pi t/T), alpha2 = A2 cos(2 pi t/T - phase). With gait 0 the shape follows the
 inputs alpha1_dot, alpha2_dot from alpha1_start, alpha2_start.</li>
-<li>Integration: over a step the shape is a known function of time (built-in gait, or linear
-in the inputs), so the pose is advanced by an adaptive sixth-order Magnus method with exact
-SE(2) exponentials (embedded fourth-order error estimate), landing exactly on every
-communication point and on the square's corners; parameter <code>tolerance</code>.</li>
+<li>Integration (co-simulation): over a step the shape is a known function of time (built-in
+gait, or linear in the inputs), so the pose is advanced by an adaptive sixth-order Magnus
+method with exact SE(2) exponentials (embedded fourth-order error estimate), landing exactly on
+every communication point and on the square's corners; parameter <code>tolerance</code>.</li>
+<li>Model exchange (FMI 2.0 only): the continuous states are alpha1, alpha2, x, y, theta with
+derivatives der(&middot;); the Purcell square's corners are time events (at each event the
+shape of a built-in gait is put back on its curve); there are no event indicators. The
+importer's solver sets the accuracy.</li>
 <li>Invalid parameters, non-finite inputs and illegal call sequences log a message naming the
 problem and return an error status; the model state is left unchanged.</li>
 </ul>

@@ -20,6 +20,7 @@ class Variable:
     description: str
     minimum: float | None = None
     maximum: float | None = None
+    derivative: str | None = None  # for der(·) variables: the state it is the derivative of
 
 
 def _p(name, start, unit, description, type_="Real", minimum=None, maximum=None):
@@ -106,11 +107,32 @@ VARIABLES: tuple[Variable, ...] = (
     _o("x_opt", "m", "x of the optimized frame (paper section 5) in the world"),
     _o("y_opt", "m", "y of the optimized frame in the world"),
     _o("theta_opt", "rad", "orientation of the optimized frame in the world"),
+    # FMI 2.0 model exchange: the continuous states are alpha1, alpha2, x, y, theta (in this order)
+    *(
+        Variable(f"der({s})", "Real", "local", None, unit, f"time derivative of {s}", derivative=s)
+        for s, unit in (
+            ("alpha1", "rad/s"),
+            ("alpha2", "rad/s"),
+            ("x", "m/s"),
+            ("y", "m/s"),
+            ("theta", "rad/s"),
+        )
+    ),
 )
+STATES = ("alpha1", "alpha2", "x", "y", "theta")
 
 
 def value_reference(v: Variable) -> int:
     return VARIABLES.index(v) + 1
+
+
+def by_name(name: str) -> Variable:
+    return next(v for v in VARIABLES if v.name == name)
+
+
+def c_name(v: Variable) -> str:
+    """The variable's C identifier: der(x) → der_x."""
+    return v.name.replace("(", "_").replace(")", "")
 
 
 def start_value(v: Variable, starts: dict[str, float]) -> float | int | None:
@@ -143,7 +165,7 @@ def config_h(guid_text: str, starts: dict[str, float]) -> str:
         "",
         "typedef enum {",
         "    vr_time = 0, /* the independent variable (FMI 3) */",
-        *[f"    vr_{v.name} = {value_reference(v)}," for v in VARIABLES],
+        *[f"    vr_{c_name(v)} = {value_reference(v)}," for v in VARIABLES],
         "} ValueReference;",
         "",
     ]
@@ -189,6 +211,8 @@ def _attrs(v: Variable, starts: dict[str, float]) -> str:
         a.append(f'max="{v.maximum:g}"')
     if start is not None:
         a.append(f'start="{start!r}"' if v.type == "Real" else f'start="{int(start)}"')
+    if v.derivative is not None:
+        a.append(f'derivative="{value_reference(by_name(v.derivative))}"')
     return " ".join(a)
 
 
@@ -202,18 +226,49 @@ def _log_categories() -> list[str]:
     ]
 
 
+#: what each FMI 2 output and state derivative depends on directly: inputs and (model exchange)
+#: continuous states, by name
+_SHAPE_RATE = ("alpha1_dot", "alpha2_dot")
+DEPENDENCIES = {
+    **{s: (s,) for s in STATES},
+    **{n: ("alpha1", "alpha2", *_SHAPE_RATE) for n in ("xi_x", "xi_y", "xi_theta")},
+    **{n: STATES for n in ("x_opt", "y_opt", "theta_opt")},
+    "der(alpha1)": _SHAPE_RATE,
+    "der(alpha2)": _SHAPE_RATE,
+    "der(x)": ("alpha1", "alpha2", "theta", *_SHAPE_RATE),
+    "der(y)": ("alpha1", "alpha2", "theta", *_SHAPE_RATE),
+    "der(theta)": ("alpha1", "alpha2", *_SHAPE_RATE),
+}
+
+
+def _fmi2_unknown(v: Variable) -> str:
+    deps = [value_reference(by_name(n)) for n in DEPENDENCIES[v.name]]
+    return (
+        f'      <Unknown index="{value_reference(v)}" dependencies="{" ".join(map(str, deps))}" '
+        f'dependenciesKind="{" ".join(["dependent"] * len(deps))}"/>'
+    )
+
+
 def model_description_fmi2(
     guid_text: str, documentation: str, sources: list[str], starts: dict[str, float]
 ) -> str:
+    """Co-simulation and model exchange (states alpha1, alpha2, x, y, theta; time events)."""
     check_starts(starts)
-    out = [
-        '<?xml version="1.0" encoding="UTF-8"?>',
-        f'<fmiModelDescription fmiVersion="2.0" modelName="{MODEL_NAME}" guid="{guid_text}"',
-        f'  description="{escape(documentation)}" generationTool="swimgeom" variableNamingConvention="flat" numberOfEventIndicators="0">',
-        f'  <CoSimulation modelIdentifier="{MODEL_NAME}" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true">',
+    files = [
         "    <SourceFiles>",
         *[f'      <File name="{s}"/>' for s in sources],
         "    </SourceFiles>",
+    ]
+    common = 'canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true"'
+    out = [
+        '<?xml version="1.0" encoding="UTF-8"?>',
+        f'<fmiModelDescription fmiVersion="2.0" modelName="{MODEL_NAME}" guid="{guid_text}"',
+        f'  description="{escape(documentation)}" generationTool="swimgeom" variableNamingConvention="structured" numberOfEventIndicators="0">',
+        f'  <ModelExchange modelIdentifier="{MODEL_NAME}" completedIntegratorStepNotNeeded="true" {common}>',
+        *files,
+        "  </ModelExchange>",
+        f'  <CoSimulation modelIdentifier="{MODEL_NAME}" canHandleVariableCommunicationStepSize="true" {common}>',
+        *files,
         "  </CoSimulation>",
         *_units(2),
         *_log_categories(),
@@ -222,10 +277,8 @@ def model_description_fmi2(
     ]
     for i, v in enumerate(VARIABLES, 1):
         variability = "fixed" if v.causality == "parameter" else "continuous"
-        initial = (
-            ' initial="exact"'
-            if v.causality == "parameter"
-            else (' initial="calculated"' if v.causality == "output" else "")
+        initial = {"parameter": ' initial="exact"', "output": ' initial="calculated"'}.get(
+            v.causality, ' initial="calculated"' if v.causality == "local" else ""
         )
         out.append(f"    <!-- index {i} -->")
         out.append(
@@ -235,26 +288,25 @@ def model_description_fmi2(
         out.append(f"      <{v.type} {_attrs(v, starts)}/>")
         out.append("    </ScalarVariable>")
     out.append("  </ModelVariables>")
-    out.append("  <ModelStructure>")
-    out.append("    <Outputs>")
-    inputs = [i for i, v in enumerate(VARIABLES, 1) if v.causality == "input"]
-    for i, v in enumerate(VARIABLES, 1):
-        if v.causality == "output":
-            deps = " ".join(map(str, inputs)) if v.name.startswith("xi_") else ""
-            kinds = " ".join(["dependent"] * len(inputs)) if deps else ""
-            out.append(
-                f'      <Unknown index="{i}" dependencies="{deps}" dependenciesKind="{kinds}"/>'
-                if deps
-                else f'      <Unknown index="{i}" dependencies=""/>'
-            )
-    out.append("    </Outputs>")
-    out.append("    <InitialUnknowns>")
-    for i, v in enumerate(VARIABLES, 1):
-        if v.causality == "output":
-            out.append(f'      <Unknown index="{i}"/>')
-    out.append("    </InitialUnknowns>")
-    out.append("  </ModelStructure>")
-    out.append("</fmiModelDescription>")
+    derivatives = [v for v in VARIABLES if v.derivative is not None]
+    out += [
+        "  <ModelStructure>",
+        "    <Outputs>",
+        *[_fmi2_unknown(v) for v in VARIABLES if v.causality == "output"],
+        "    </Outputs>",
+        "    <Derivatives>",
+        *[_fmi2_unknown(v) for v in derivatives],
+        "    </Derivatives>",
+        "    <InitialUnknowns>",
+        *[
+            f'      <Unknown index="{value_reference(v)}"/>'
+            for v in VARIABLES
+            if v.causality == "output" or v.derivative is not None
+        ],
+        "    </InitialUnknowns>",
+        "  </ModelStructure>",
+        "</fmiModelDescription>",
+    ]
     return "\n".join(out) + "\n"
 
 
@@ -271,7 +323,7 @@ def model_description_fmi3(guid_text: str, documentation: str, starts: dict[str,
         "  <ModelVariables>",
         '    <Float64 name="time" valueReference="0" causality="independent" variability="continuous" unit="s" description="simulation time"/>',
     ]
-    for v in VARIABLES:
+    for v in (v for v in VARIABLES if v.derivative is None):  # FMI 3: co-simulation only
         variability = "fixed" if v.causality == "parameter" else "continuous"
         initial = (
             ' initial="exact"'

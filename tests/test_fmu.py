@@ -407,6 +407,67 @@ def test_linux_binary_needs_only_libc_and_libm(built, tmp_path):
     assert exported and all(name.startswith("fmi2") for name in exported), sorted(exported)[:10]
 
 
+@pytest.mark.parametrize("regime", [1, 2])
+def test_model_exchange_in_fmpy_matches_python(built, regime):
+    """FMI 2.0 model exchange: fmpy's CVode integrates the FMU's derivatives, stopping at the
+    square's corners as time events; the cycle matches the Python model."""
+    r = fmpy.simulate_fmu(
+        str(built["fmi2"]),
+        fmi_type="ModelExchange",
+        start_values={"regime": regime, "gait": 1, "gait_amplitude": 1.0},
+        stop_time=1.0,
+        output_interval=0.01,
+        relative_tolerance=1e-10,
+    )
+    got = [float(r[k][-1]) for k in ("x", "y", "theta")]
+    np.testing.assert_allclose(got, python_displacement(checks.REGIMES[regime]), atol=1e-7)
+    assert [r["alpha1"][-1], r["alpha2"][-1]] == pytest.approx([1.0, 1.0], abs=1e-12)
+
+
+def test_model_exchange_rejects_misuse(built):
+    from ctypes import c_double, c_int, c_void_p
+
+    from fmpy import extract, read_model_description
+    from fmpy.fmi1 import FMICallException
+    from fmpy.fmi2 import FMU2Model
+
+    md = read_model_description(str(built["fmi2"]))
+    m = FMU2Model(
+        guid=md.guid,
+        unzipDirectory=extract(str(built["fmi2"])),
+        modelIdentifier="ThreeLinkSwimmer",
+        instanceName="m",
+    )
+    m.instantiate()
+
+    def initialized():
+        m.reset()
+        m.setupExperiment(startTime=0.0)
+        m.enterInitializationMode()
+        m.exitInitializationMode()
+
+    x = (c_double * 5)()
+    initialized()
+    with pytest.raises(FMICallException):
+        m.setContinuousStates(x, 5)  # only in continuous-time mode
+    initialized()
+    m.newDiscreteStates()
+    m.enterContinuousTimeMode()
+    m.getContinuousStates(x, 5)
+    with pytest.raises(FMICallException):
+        m.getDerivatives((c_double * 4)(), 4)  # five states
+    initialized()
+    m.enterContinuousTimeMode()
+    bad = (c_double * 5)(0.1, 0.2, float("nan"), 0.0, 0.0)
+    with pytest.raises(FMICallException):
+        m.setContinuousStates(bad, 5)
+    initialized()
+    do_step = m.dll.fmi2DoStep  # not bound by fmpy's FMU2Model
+    do_step.argtypes, do_step.restype = [c_void_p, c_double, c_double, c_int], c_int
+    assert do_step(m.component, 0.0, 0.01, 1) == 3  # fmi2Error: a model-exchange instance
+    m.freeInstance()
+
+
 def test_fmi3_rejects_misuse(built):
     from fmpy import extract, read_model_description
     from fmpy.fmi1 import FMICallException

@@ -1,4 +1,4 @@
-/* FMI 2.0 co-simulation adapter of ThreeLinkSwimmer over instance.c. */
+/* FMI 2.0 co-simulation and model-exchange adapter of ThreeLinkSwimmer over instance.c. */
 #include <math.h>
 #include <stddef.h>
 
@@ -32,9 +32,10 @@ fmi2Component fmi2Instantiate(fmi2String name, fmi2Type type, fmi2String guid, f
     (void)location;
     (void)visible;
     if (!functions || !functions->logger) return NULL;
-    c = instance_new(name, guid, fmi2_log, (void (*)(void))functions->logger, functions->componentEnvironment, logging);
-    if (c && type != fmi2CoSimulation) {
-        instance_message(c, STATUS_ERROR, "ThreeLinkSwimmer supports co-simulation only");
+    c = instance_new(name, guid, fmi2_log, (void (*)(void))functions->logger, functions->componentEnvironment, logging,
+                     type == fmi2ModelExchange);
+    if (c && type != fmi2CoSimulation && type != fmi2ModelExchange) {
+        instance_message(c, STATUS_ERROR, "Unknown fmi2Type %d", (int)type);
         instance_free(c);
         return NULL;
     }
@@ -246,4 +247,87 @@ fmi2Status fmi2GetStringStatus(fmi2Component comp, const fmi2StatusKind s, fmi2S
     BEGIN(MASK_Get, "fmi2GetStringStatus");
     (void)c, (void)s, (void)value;
     return fmi2Discard;
+}
+
+/* Model exchange: states [alpha1, alpha2, x, y, theta]; time events at the Purcell square's
+ * corners; no state events. */
+
+fmi2Status fmi2EnterEventMode(fmi2Component comp)
+{
+    BEGIN(MASK_EnterEventMode, "fmi2EnterEventMode");
+    c->state = EventMode;
+    return fmi2OK;
+}
+
+fmi2Status fmi2NewDiscreteStates(fmi2Component comp, fmi2EventInfo *info)
+{
+    int changed, next_defined;
+    double next;
+    BEGIN(MASK_NewDiscreteStates, "fmi2NewDiscreteStates");
+    if (!info) return RESULT(instance_fail(c));
+    instance_new_discrete_states(c, &changed, &next_defined, &next);
+    info->newDiscreteStatesNeeded = fmi2False;
+    info->terminateSimulation = fmi2False;
+    info->nominalsOfContinuousStatesChanged = fmi2False;
+    info->valuesOfContinuousStatesChanged = changed ? fmi2True : fmi2False;
+    info->nextEventTimeDefined = next_defined ? fmi2True : fmi2False;
+    info->nextEventTime = next;
+    return fmi2OK;
+}
+
+fmi2Status fmi2EnterContinuousTimeMode(fmi2Component comp)
+{
+    BEGIN(MASK_EnterContinuousTimeMode, "fmi2EnterContinuousTimeMode");
+    c->state = ContinuousTimeMode;
+    return fmi2OK;
+}
+
+fmi2Status fmi2CompletedIntegratorStep(fmi2Component comp, fmi2Boolean no_prior, fmi2Boolean *enter_event_mode,
+                                       fmi2Boolean *terminate)
+{
+    BEGIN(MASK_CompletedIntegratorStep, "fmi2CompletedIntegratorStep");
+    (void)no_prior;
+    if (!enter_event_mode || !terminate) return RESULT(instance_fail(c));
+    *enter_event_mode = fmi2False;
+    *terminate = fmi2False;
+    return fmi2OK;
+}
+
+fmi2Status fmi2SetTime(fmi2Component comp, fmi2Real t)
+{
+    BEGIN(MASK_SetTime, "fmi2SetTime");
+    return RESULT(instance_set_time(c, t));
+}
+
+fmi2Status fmi2SetContinuousStates(fmi2Component comp, const fmi2Real x[], size_t n)
+{
+    BEGIN(MASK_SetContinuousStates, "fmi2SetContinuousStates");
+    return RESULT(instance_set_states(c, x, n));
+}
+
+fmi2Status fmi2GetDerivatives(fmi2Component comp, fmi2Real dx[], size_t n)
+{
+    BEGIN(MASK_GetContinuousStates, "fmi2GetDerivatives");
+    return RESULT(instance_get_derivatives(c, dx, n));
+}
+
+fmi2Status fmi2GetEventIndicators(fmi2Component comp, fmi2Real indicators[], size_t n)
+{
+    BEGIN(MASK_GetContinuousStates, "fmi2GetEventIndicators");
+    (void)indicators;
+    if (n == 0) return fmi2OK;
+    instance_message(c, STATUS_ERROR, "fmi2GetEventIndicators: there are no event indicators, got n = %u", (unsigned)n);
+    return RESULT(instance_fail(c));
+}
+
+fmi2Status fmi2GetContinuousStates(fmi2Component comp, fmi2Real x[], size_t n)
+{
+    BEGIN(MASK_GetContinuousStates, "fmi2GetContinuousStates");
+    return RESULT(instance_get_states(c, x, n));
+}
+
+fmi2Status fmi2GetNominalsOfContinuousStates(fmi2Component comp, fmi2Real x[], size_t n)
+{
+    BEGIN(MASK_GetNominals, "fmi2GetNominalsOfContinuousStates");
+    return RESULT(instance_get_nominals(c, x, n));
 }

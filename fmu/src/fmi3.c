@@ -52,7 +52,7 @@ fmi3Instance fmi3InstantiateCoSimulation(fmi3String name, fmi3String token, fmi3
     Instance *c;
     (void)resources, (void)visible, (void)early_return, (void)required, (void)intermediate;
     if (!log) return NULL;
-    c = instance_new(name, token, fmi3_log, (void (*)(void))log, env, logging);
+    c = instance_new(name, token, fmi3_log, (void (*)(void))log, env, logging, 0);
     if (c && (event_mode || n_required > 0)) {
         instance_message(c, STATUS_ERROR, "Event mode and intermediate variables are not supported");
         instance_free(c);

@@ -32,7 +32,7 @@ static void model_logger(void *env, int is_error, const char *message)
 }
 
 Instance *instance_new(const char *name, const char *token, instance_log log, void (*logger)(void), void *env,
-                       int logging)
+                       int logging, int model_exchange)
 {
     Instance probe, *c;
     if (!log || !logger) return NULL; /* both standards require a logger */
@@ -55,6 +55,7 @@ Instance *instance_new(const char *name, const char *token, instance_log log, vo
     *c = probe;
     c->magic = MAGIC;
     c->logging = logging ? 1 : 0;
+    c->model_exchange = model_exchange ? 1 : 0;
     c->state = Instantiated;
     swimmer_defaults(&c->data);
     return c;
@@ -110,7 +111,7 @@ int instance_exit_initialization(Instance *c)
                          "not %g; rebuild the FMU with the pipeline for that value",
                          name, table, c->data.regime == 1 ? c->data.drag_ratio : c->data.aspect_ratio);
     swimmer_initialize(&c->data, c->data.time);
-    c->state = StepComplete;
+    c->state = c->model_exchange ? EventMode : StepComplete;
     return 0;
 }
 
@@ -127,7 +128,7 @@ int instance_do_step(Instance *c, double t, double h)
 static int get_real(Instance *c, unsigned vr, double *v)
 {
     const SwimmerData *d = &c->data;
-    double xi[3], opt[3];
+    double xi[3], opt[3], dx[SWIMMER_STATES];
     switch (vr) {
 #define X(name) \
     case vr_##name: *v = d->name; return 0;
@@ -147,6 +148,14 @@ static int get_real(Instance *c, unsigned vr, double *v)
         swimmer_outputs(d, xi, opt);
         *v = vr == vr_xi_x ? xi[0] : vr == vr_xi_y ? xi[1] : vr == vr_xi_theta ? xi[2]
            : vr == vr_x_opt ? opt[0] : vr == vr_y_opt ? opt[1] : opt[2];
+        return 0;
+    case vr_der_alpha1: case vr_der_alpha2: case vr_der_x: case vr_der_y: case vr_der_theta:
+        if (c->state & (Instantiated | InitializationMode)) {
+            *v = 0.0;
+            return 0;
+        }
+        if (swimmer_derivatives(d, dx) != 0) dx[0] = dx[1] = dx[2] = dx[3] = dx[4] = NAN;
+        *v = dx[vr - vr_der_alpha1];
         return 0;
     default:
         instance_message(c, STATUS_ERROR, "Unknown Real/Float64 value reference %u", vr);
@@ -191,7 +200,7 @@ int instance_set_real(Instance *c, const unsigned vr[], size_t n, const double v
         switch (vr[i]) {
 #define X(name) \
     case vr_##name: \
-        if (c->state == StepComplete) { \
+        if (c->state & INITIALIZED) { \
             instance_message(c, STATUS_ERROR, "Parameter %s cannot be set after initialization", #name); \
             return instance_fail(c); \
         } \
@@ -260,6 +269,7 @@ int instance_get_state(Instance *c, void **state)
         return instance_fail(c);
     }
     s->magic = MAGIC;
+    s->model_exchange = c->model_exchange;
     s->state = c->state;
     s->data = c->data;
     return 0;
@@ -270,6 +280,11 @@ int instance_set_state(Instance *c, const void *state)
     const Snapshot *s = (const Snapshot *)state;
     if (!s || s->magic != MAGIC) {
         instance_message(c, STATUS_ERROR, "SetFMUState: not a ThreeLinkSwimmer state");
+        return instance_fail(c);
+    }
+    if (s->model_exchange != c->model_exchange) {
+        instance_message(c, STATUS_ERROR, "SetFMUState: the state is from a %s instance",
+                         s->model_exchange ? "model-exchange" : "co-simulation");
         return instance_fail(c);
     }
     c->state = s->state;
@@ -322,4 +337,68 @@ int instance_unsupported(Instance *c, const char *what)
 {
     instance_message(c, STATUS_ERROR, "%s is not supported by ThreeLinkSwimmer", what);
     return instance_fail(c);
+}
+
+static int state_count(Instance *c, const char *what, const void *array, size_t n)
+{
+    if (array && n == SWIMMER_STATES) return 0;
+    instance_message(c, STATUS_ERROR, "%s: expected %d continuous states (alpha1, alpha2, x, y, theta), got %u%s",
+                     what, SWIMMER_STATES, (unsigned)n, array ? "" : " and a NULL array");
+    return instance_fail(c);
+}
+
+int instance_set_time(Instance *c, double t)
+{
+    if (!isfinite(t)) {
+        instance_message(c, STATUS_ERROR, "SetTime: time %g is not finite", t);
+        return instance_fail(c);
+    }
+    c->data.time = t;
+    return 0;
+}
+
+int instance_set_states(Instance *c, const double x[], size_t n)
+{
+    size_t i;
+    if (state_count(c, "SetContinuousStates", x, n) != 0) return -1;
+    for (i = 0; i < n; ++i)
+        if (!isfinite(x[i])) {
+            instance_message(c, STATUS_ERROR, "SetContinuousStates: state %u = %g is not finite; rejected, state kept",
+                             (unsigned)i, x[i]);
+            return instance_fail(c);
+        }
+    memcpy(c->data.state, x, sizeof c->data.state);
+    return 0;
+}
+
+int instance_get_states(Instance *c, double x[], size_t n)
+{
+    if (state_count(c, "GetContinuousStates", x, n) != 0) return -1;
+    memcpy(x, c->data.state, sizeof c->data.state);
+    return 0;
+}
+
+int instance_get_derivatives(Instance *c, double dx[], size_t n)
+{
+    if (state_count(c, "GetDerivatives", dx, n) != 0) return -1;
+    if (swimmer_derivatives(&c->data, dx) != 0) {
+        instance_message(c, STATUS_ERROR, "GetDerivatives: the connection is singular at alpha = (%g, %g)",
+                         c->data.state[0], c->data.state[1]);
+        return instance_fail(c);
+    }
+    return 0;
+}
+
+int instance_get_nominals(Instance *c, double x[], size_t n)
+{
+    size_t i;
+    if (state_count(c, "GetNominalsOfContinuousStates", x, n) != 0) return -1;
+    for (i = 0; i < n; ++i) x[i] = 1.0;
+    return 0;
+}
+
+int instance_new_discrete_states(Instance *c, int *changed, int *next_defined, double *next)
+{
+    *changed = swimmer_event(&c->data, next_defined, next);
+    return 0;
 }

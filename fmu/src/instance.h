@@ -1,6 +1,7 @@
 /* FMI-version-independent instance of ThreeLinkSwimmer: call-order state machine (one bitmask
- * per API call, as in the Modelica Reference FMUs), get/set by value reference, FMU states.
- * fmi2.c and fmi3.c are thin adapters over these functions; no globals. */
+ * per API call, as in the Modelica Reference FMUs), get/set by value reference, FMU states,
+ * and the model-exchange view (states, derivatives, time events). fmi2.c and fmi3.c are thin
+ * adapters over these functions; no globals. */
 #ifndef SWIMGEOM_INSTANCE_H
 #define SWIMGEOM_INSTANCE_H
 
@@ -11,20 +12,31 @@
 typedef enum {
     Instantiated = 1 << 0,
     InitializationMode = 1 << 1,
-    StepComplete = 1 << 2,
+    StepComplete = 1 << 2, /* co-simulation after initialization */
     Terminated = 1 << 3,
     Failed = 1 << 4,
+    EventMode = 1 << 5, /* model exchange after initialization */
+    ContinuousTimeMode = 1 << 6,
 } State;
 
-#define ANY_STATE (Instantiated | InitializationMode | StepComplete | Terminated | Failed)
+#define INITIALIZED (StepComplete | EventMode | ContinuousTimeMode)
+#define ANY_STATE (Instantiated | InitializationMode | INITIALIZED | Terminated | Failed)
 #define MASK_Get ANY_STATE
 #define MASK_SetParameter (Instantiated | InitializationMode)
-#define MASK_SetInput (Instantiated | InitializationMode | StepComplete)
+#define MASK_SetInput (Instantiated | InitializationMode | INITIALIZED)
 #define MASK_EnterInitializationMode Instantiated
 #define MASK_ExitInitializationMode InitializationMode
 #define MASK_DoStep StepComplete
-#define MASK_Terminate (StepComplete | Failed)
+#define MASK_Terminate (INITIALIZED | Failed)
 #define MASK_FMUState ANY_STATE
+#define MASK_SetTime (EventMode | ContinuousTimeMode)
+#define MASK_SetContinuousStates ContinuousTimeMode
+#define MASK_GetContinuousStates (EventMode | ContinuousTimeMode | Terminated)
+#define MASK_GetNominals (Instantiated | EventMode | ContinuousTimeMode | Terminated)
+#define MASK_EnterEventMode (EventMode | ContinuousTimeMode)
+#define MASK_NewDiscreteStates EventMode
+#define MASK_EnterContinuousTimeMode EventMode
+#define MASK_CompletedIntegratorStep ContinuousTimeMode
 
 /* status: 0 ok, 1 warning, 3 error (FMI 2 and 3 share these codes) */
 struct Instance;
@@ -37,12 +49,14 @@ typedef struct Instance {
     void *env;
     char name[128];
     int logging;
+    int model_exchange; /* instantiated for model exchange (else co-simulation) */
     State state;
     SwimmerData data;
 } Instance;
 
 typedef struct {
     unsigned magic;
+    int model_exchange;
     State state;
     SwimmerData data;
 } Snapshot;
@@ -50,7 +64,7 @@ typedef struct {
 enum { STATUS_OK = 0, STATUS_WARNING = 1, STATUS_ERROR = 3 };
 
 Instance *instance_new(const char *name, const char *token, instance_log log, void (*logger)(void), void *env,
-                       int logging);
+                       int logging, int model_exchange);
 void instance_free(Instance *c);
 void instance_message(Instance *c, int status, const char *fmt, ...);
 /* The instance if the call is allowed in its current state, else NULL (logged, state Failed). */
@@ -70,5 +84,13 @@ int instance_free_state(Instance *c, void **state);
 int instance_serialize(Instance *c, const void *state, unsigned char bytes[], size_t size);
 int instance_deserialize(Instance *c, const unsigned char bytes[], size_t size, void **state);
 int instance_unsupported(Instance *c, const char *what);
+/* Model exchange: the continuous states are [alpha1, alpha2, x, y, theta] (SWIMMER_STATES). */
+int instance_set_time(Instance *c, double t);
+int instance_set_states(Instance *c, const double x[], size_t n);
+int instance_get_states(Instance *c, double x[], size_t n);
+int instance_get_derivatives(Instance *c, double dx[], size_t n);
+int instance_get_nominals(Instance *c, double x[], size_t n);
+/* Event update at the current time; *changed: the states were reset, *next: next time event. */
+int instance_new_discrete_states(Instance *c, int *changed, int *next_defined, double *next);
 
 #endif

@@ -260,6 +260,40 @@ int swimmer_step(SwimmerData *d, double h, swimmer_logger log, void *env)
     return 0;
 }
 
+int swimmer_derivatives(const SwimmerData *d, double dx[SWIMMER_STATES])
+{
+    double r[2], rdot[2], xi[3];
+    const double c = cos(d->state[4]), s = sin(d->state[4]);
+    shape_at(d, d->time, d->state, r, rdot);
+    if (xi_at(d, d->time, d->state, xi) != 0) return -1;
+    dx[0] = rdot[0];
+    dx[1] = rdot[1];
+    dx[2] = c * xi[0] - s * xi[1];
+    dx[3] = s * xi[0] + c * xi[1];
+    dx[4] = xi[2];
+    return 0;
+}
+
+int swimmer_event(SwimmerData *d, int *next_defined, double *next)
+{
+    double r[2], rdot[2];
+    int changed = 0;
+    *next_defined = 0;
+    *next = 0.0;
+    if (d->gait != 0) {
+        shape_at(d, d->time, d->state, r, rdot);
+        changed = r[0] != d->state[0] || r[1] != d->state[1];
+        d->state[0] = r[0];
+        d->state[1] = r[1];
+    }
+    if (d->gait == 1) { /* corners every quarter period */
+        const double q = d->gait_period / 4.0;
+        *next = (floor(d->time / q + 1e-9) + 1.0) * q;
+        *next_defined = isfinite(*next);
+    }
+    return changed;
+}
+
 int swimmer_frame_table_matches(const SwimmerData *d, const char **name, double *table_value)
 {
     const double value = d->regime == 1 ? d->drag_ratio : d->aspect_ratio;

@@ -32,6 +32,13 @@ void swimmer_initialize(SwimmerData *d, double start_time);
 /* Advance to time + h, landing exactly on it. On error (non-finite input, singular shape,
  * step-size underflow) logs, leaves d unchanged and returns -1. */
 int swimmer_step(SwimmerData *d, double h, swimmer_logger log, void *env);
+#define SWIMMER_STATES 5
+
+/* d/dt of state [alpha1, alpha2, x, y, theta] at (time, state) (model exchange). Returns 0/-1. */
+int swimmer_derivatives(const SwimmerData *d, double dx[SWIMMER_STATES]);
+/* Model-exchange event at d->time: put the shape of a built-in gait back on its curve (returns
+ * 1 if that changed the state) and give the next time event (the square's next corner). */
+int swimmer_event(SwimmerData *d, int *next_defined, double *next);
 /* Outputs at the current state: xi[3], and the optimized frame pose opt[3]. Returns 0/-1.
  * opt is NaN when the embedded optimized-frame table is for another swimmer (see below). */
 int swimmer_outputs(const SwimmerData *d, double xi[3], double opt[3]);

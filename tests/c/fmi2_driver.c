@@ -156,7 +156,7 @@ static int misuse(const char *guid)
     fmi2Component c;
     bad += expect(F.Instantiate("s", fmi2CoSimulation, guid, "", NULL, 0, 0) == NULL, "NULL callbacks");
     bad += expect(F.Instantiate("s", fmi2CoSimulation, "{wrong}", "", &callbacks, 0, 0) == NULL, "wrong GUID");
-    bad += expect(F.Instantiate("s", fmi2ModelExchange, guid, "", &callbacks, 0, 0) == NULL, "model exchange");
+    bad += expect(F.Instantiate("s", (fmi2Type)7, guid, "", &callbacks, 0, 0) == NULL, "unknown fmi2Type");
     c = F.Instantiate("s", fmi2CoSimulation, guid, "", &callbacks, 0, 0);
     bad += expect(c != NULL, "valid instantiate");
     if (!c) return 1;
