@@ -73,6 +73,21 @@ def test_rebuild_gives_identical_bytes(built, tmp_path):
         assert path.read_bytes() == built[version].read_bytes(), version
 
 
+def fmpy_instance(fmu: Path, cls, name: str):
+    """(model description, instantiated fmpy wrapper) of one of our FMUs; cls e.g. FMU2Model."""
+    from fmpy import extract, read_model_description
+
+    md = read_model_description(str(fmu))
+    instance = cls(
+        guid=md.guid,
+        unzipDirectory=extract(str(fmu)),
+        modelIdentifier="ThreeLinkSwimmer",
+        instanceName=name,
+    )
+    instance.instantiate()
+    return md, instance
+
+
 def python_displacement(regime: str, amplitude: float = 1.0) -> np.ndarray:
     return gait.integrate(
         gait.original_frame(derive(regime).numeric()), strokes.purcell_square(amplitude), tol=1e-12
@@ -427,18 +442,10 @@ def test_model_exchange_in_fmpy_matches_python(built, regime):
 def test_model_exchange_rejects_misuse(built):
     from ctypes import c_double, c_int, c_void_p
 
-    from fmpy import extract, read_model_description
     from fmpy.fmi1 import FMICallException
     from fmpy.fmi2 import FMU2Model
 
-    md = read_model_description(str(built["fmi2"]))
-    m = FMU2Model(
-        guid=md.guid,
-        unzipDirectory=extract(str(built["fmi2"])),
-        modelIdentifier="ThreeLinkSwimmer",
-        instanceName="m",
-    )
-    m.instantiate()
+    _, m = fmpy_instance(built["fmi2"], FMU2Model, "m")
 
     def initialized():
         m.reset()
@@ -469,18 +476,10 @@ def test_model_exchange_rejects_misuse(built):
 
 
 def test_fmi3_rejects_misuse(built):
-    from fmpy import extract, read_model_description
     from fmpy.fmi1 import FMICallException
     from fmpy.fmi3 import FMU3Slave
 
-    md = read_model_description(str(built["fmi3"]))
-    s = FMU3Slave(
-        guid=md.guid,
-        unzipDirectory=extract(str(built["fmi3"])),
-        modelIdentifier="ThreeLinkSwimmer",
-        instanceName="s",
-    )
-    s.instantiate()
+    md, s = fmpy_instance(built["fmi3"], FMU3Slave, "s")
     with pytest.raises(FMICallException):
         s.doStep(currentCommunicationPoint=0.0, communicationStepSize=0.01)  # before initialization
     s.reset()
