@@ -1,1 +1,1 @@
-"""The FMU stage: ThreeLinkSwimmer FMUs (FMI 2.0 CS + ME, FMI 3.0 CS) from the generated C."""
+"""The FMU stage: ThreeLinkSwimmer FMUs (FMI 2.0 and 3.0, CS and ME) from the generated C."""

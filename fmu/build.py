@@ -1,5 +1,5 @@
-"""Build ThreeLinkSwimmer.fmu (FMI 2.0: co-simulation and model exchange) and
-ThreeLinkSwimmer-fmi3.fmu (FMI 3.0 co-simulation).
+"""Build ThreeLinkSwimmer.fmu (FMI 2.0) and ThreeLinkSwimmer-fmi3.fmu (FMI 3.0), each for
+co-simulation and model exchange.
 
 Inputs: the generated C of both regimes (``swimgeom codegen``) and the optimized-coordinate
 tables of low Re, high Re (paper added mass) and high Re (potential flow). FMI headers come

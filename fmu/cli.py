@@ -23,7 +23,7 @@ def check_cmd(args) -> int:
 def add_commands(sub) -> None:
     p = sub.add_parser("fmu", help="build or check the ThreeLinkSwimmer FMUs")
     s = p.add_subparsers(dest="fmu_command", required=True)
-    b = s.add_parser("build", help="FMI 2.0 (co-simulation + model exchange) and 3.0 FMUs")
+    b = s.add_parser("build", help="FMI 2.0 and 3.0 FMUs (co-simulation and model exchange)")
     b.add_argument("--codegen", default="results/codegen", help="folder of the generated C")
     b.add_argument(
         "--coordinates",

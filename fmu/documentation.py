@@ -44,7 +44,7 @@ inputs alpha1_dot, alpha2_dot from alpha1_start, alpha2_start.</li>
 gait, or linear in the inputs), so the pose is advanced by an adaptive sixth-order Magnus
 method with exact SE(2) exponentials (embedded fourth-order error estimate), landing exactly on
 every communication point and on the square's corners; parameter <code>tolerance</code>.</li>
-<li>Model exchange (FMI 2.0 only): the continuous states are alpha1, alpha2, x, y, theta with
+<li>Model exchange: the continuous states are alpha1, alpha2, x, y, theta with
 derivatives der(&middot;); the Purcell square's corners are time events (at each event the
 shape of a built-in gait is put back on its curve); there are no event indicators. The
 importer's solver sets the accuracy.</li>

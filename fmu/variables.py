@@ -107,7 +107,7 @@ VARIABLES: tuple[Variable, ...] = (
     _o("x_opt", "m", "x of the optimized frame (paper section 5) in the world"),
     _o("y_opt", "m", "y of the optimized frame in the world"),
     _o("theta_opt", "rad", "orientation of the optimized frame in the world"),
-    # FMI 2.0 model exchange: the continuous states are alpha1, alpha2, x, y, theta (in this order)
+    # model exchange: the continuous states are alpha1, alpha2, x, y, theta (in this order)
     *(
         Variable(f"der({s})", "Real", "local", None, unit, f"time derivative of {s}", derivative=s)
         for s, unit in (
@@ -226,7 +226,7 @@ def _log_categories() -> list[str]:
     ]
 
 
-#: what each FMI 2 output and state derivative depends on directly: inputs and (model exchange)
+#: what each output and state derivative depends on directly: inputs and (model exchange)
 #: continuous states, by name
 _SHAPE_RATE = ("alpha1_dot", "alpha2_dot")
 DEPENDENCIES = {
@@ -311,24 +311,25 @@ def model_description_fmi2(
 
 
 def model_description_fmi3(guid_text: str, documentation: str, starts: dict[str, float]) -> str:
+    """Co-simulation and model exchange (states alpha1, alpha2, x, y, theta; time events)."""
     check_starts(starts)
+    state = 'canGetAndSetFMUState="true" canSerializeFMUState="true"'
     out = [
         '<?xml version="1.0" encoding="UTF-8"?>',
         f'<fmiModelDescription fmiVersion="3.0" modelName="{MODEL_NAME}" instantiationToken="{guid_text}"',
-        f'  description="{escape(documentation)}" generationTool="swimgeom" variableNamingConvention="flat">',
-        f'  <CoSimulation modelIdentifier="{MODEL_NAME}" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" providesIntermediateUpdate="false" hasEventMode="false"/>',
+        f'  description="{escape(documentation)}" generationTool="swimgeom" variableNamingConvention="structured">',
+        f'  <ModelExchange modelIdentifier="{MODEL_NAME}" needsCompletedIntegratorStep="false" {state}/>',
+        f'  <CoSimulation modelIdentifier="{MODEL_NAME}" canHandleVariableCommunicationStepSize="true" {state} providesIntermediateUpdate="false" hasEventMode="false"/>',
         *_units(3),
         *_log_categories(),
         '  <DefaultExperiment startTime="0" stopTime="1" stepSize="0.01"/>',
         "  <ModelVariables>",
         '    <Float64 name="time" valueReference="0" causality="independent" variability="continuous" unit="s" description="simulation time"/>',
     ]
-    for v in (v for v in VARIABLES if v.derivative is None):  # FMI 3: co-simulation only
+    for v in VARIABLES:
         variability = "fixed" if v.causality == "parameter" else "continuous"
-        initial = (
-            ' initial="exact"'
-            if v.causality == "parameter"
-            else (' initial="calculated"' if v.causality == "output" else "")
+        initial = {"parameter": ' initial="exact"', "output": ' initial="calculated"'}.get(
+            v.causality, ' initial="calculated"' if v.causality == "local" else ""
         )
         tag = "Float64" if v.type == "Real" else "Int32"
         out.append(
@@ -337,13 +338,18 @@ def model_description_fmi3(guid_text: str, documentation: str, starts: dict[str,
         )
     out.append("  </ModelVariables>")
     out.append("  <ModelStructure>")
-    inputs = [value_reference(v) for v in VARIABLES if v.causality == "input"]
+    for element, vs in (
+        ("Output", [v for v in VARIABLES if v.causality == "output"]),
+        ("ContinuousStateDerivative", [v for v in VARIABLES if v.derivative is not None]),
+    ):
+        for v in vs:
+            deps = [value_reference(by_name(n)) for n in DEPENDENCIES[v.name]]
+            out.append(
+                f'    <{element} valueReference="{value_reference(v)}" dependencies="{" ".join(map(str, deps))}" '
+                f'dependenciesKind="{" ".join(["dependent"] * len(deps))}"/>'
+            )
     for v in VARIABLES:
-        if v.causality == "output":
-            deps = " ".join(map(str, inputs)) if v.name.startswith("xi_") else ""
-            out.append(f'    <Output valueReference="{value_reference(v)}" dependencies="{deps}"/>')
-    for v in VARIABLES:
-        if v.causality == "output":
+        if v.causality == "output" or v.derivative is not None:
             out.append(f'    <InitialUnknown valueReference="{value_reference(v)}"/>')
     out.append("  </ModelStructure>")
     out.append("</fmiModelDescription>")

@@ -422,12 +422,13 @@ def test_linux_binary_needs_only_libc_and_libm(built, tmp_path):
     assert exported and all(name.startswith("fmi2") for name in exported), sorted(exported)[:10]
 
 
+@pytest.mark.parametrize("version", ["fmi2", "fmi3"])
 @pytest.mark.parametrize("regime", [1, 2])
-def test_model_exchange_in_fmpy_matches_python(built, regime):
-    """FMI 2.0 model exchange: fmpy's CVode integrates the FMU's derivatives, stopping at the
-    square's corners as time events; the cycle matches the Python model."""
+def test_model_exchange_in_fmpy_matches_python(built, version, regime):
+    """Model exchange: fmpy's CVode integrates the FMU's derivatives, stopping at the square's
+    corners as time events; the cycle matches the Python model."""
     r = fmpy.simulate_fmu(
-        str(built["fmi2"]),
+        str(built[version]),
         fmi_type="ModelExchange",
         start_values={"regime": regime, "gait": 1, "gait_amplitude": 1.0},
         stop_time=1.0,
@@ -472,6 +473,28 @@ def test_model_exchange_rejects_misuse(built):
     do_step = m.dll.fmi2DoStep  # not bound by fmpy's FMU2Model
     do_step.argtypes, do_step.restype = [c_void_p, c_double, c_double, c_int], c_int
     assert do_step(m.component, 0.0, 0.01, 1) == 3  # fmi2Error: a model-exchange instance
+    m.freeInstance()
+
+
+def test_fmi3_model_exchange_rejects_misuse(built):
+    from ctypes import c_double
+
+    from fmpy.fmi1 import FMICallException
+    from fmpy.fmi3 import FMU3Model
+
+    _, m = fmpy_instance(built["fmi3"], FMU3Model, "m")
+    assert m.getNumberOfContinuousStates() == 5
+    m.enterInitializationMode(startTime=0.0)
+    m.exitInitializationMode()
+    with pytest.raises(FMICallException):
+        m.setContinuousStates((c_double * 5)(), 5)  # only in continuous-time mode
+    m.reset()
+    m.enterInitializationMode(startTime=0.0)
+    m.exitInitializationMode()
+    m.updateDiscreteStates()
+    m.enterContinuousTimeMode()
+    with pytest.raises(FMICallException):
+        m.getContinuousStateDerivatives((c_double * 3)(), 3)
     m.freeInstance()
 
 

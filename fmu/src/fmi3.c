@@ -1,5 +1,5 @@
-/* FMI 3.0 co-simulation adapter of ThreeLinkSwimmer over instance.c. Model exchange and
- * scheduled execution are not provided (their instantiate functions return NULL). */
+/* FMI 3.0 co-simulation and model-exchange adapter of ThreeLinkSwimmer over instance.c.
+ * Scheduled execution is not provided (its instantiate function returns NULL). */
 #include <math.h>
 #include <stddef.h>
 
@@ -38,9 +38,9 @@ fmi3Status fmi3SetDebugLogging(fmi3Instance instance, fmi3Boolean on, size_t n, 
 fmi3Instance fmi3InstantiateModelExchange(fmi3String name, fmi3String token, fmi3String resources, fmi3Boolean visible,
                                           fmi3Boolean logging, fmi3InstanceEnvironment env, fmi3LogMessageCallback log)
 {
-    (void)name, (void)token, (void)resources, (void)visible, (void)logging;
-    if (log) log(env, fmi3Error, "logStatusError", "ThreeLinkSwimmer supports co-simulation only");
-    return NULL;
+    (void)resources, (void)visible;
+    if (!log) return NULL;
+    return instance_new(name, token, fmi3_log, (void (*)(void))log, env, logging, 1);
 }
 
 fmi3Instance fmi3InstantiateCoSimulation(fmi3String name, fmi3String token, fmi3String resources, fmi3Boolean visible,
@@ -67,7 +67,7 @@ fmi3Instance fmi3InstantiateScheduledExecution(fmi3String name, fmi3String token
                                                fmi3LockPreemptionCallback lock, fmi3UnlockPreemptionCallback unlock)
 {
     (void)name, (void)token, (void)resources, (void)visible, (void)logging, (void)clock, (void)lock, (void)unlock;
-    if (log) log(env, fmi3Error, "logStatusError", "ThreeLinkSwimmer supports co-simulation only");
+    if (log) log(env, fmi3Error, "logStatusError", "ThreeLinkSwimmer supports co-simulation and model exchange only");
     return NULL;
 }
 
@@ -296,24 +296,6 @@ UNSUPPORTED(fmi3SetShiftFraction,
              const fmi3UInt64 res[]),
             (void)vr, (void)n, (void)cnt, (void)res)
 UNSUPPORTED(fmi3EvaluateDiscreteStates, (fmi3Instance instance), (void)0)
-UNSUPPORTED(fmi3UpdateDiscreteStates,
-            (fmi3Instance instance, fmi3Boolean *a, fmi3Boolean *b, fmi3Boolean *d, fmi3Boolean *e, fmi3Boolean *f,
-             fmi3Float64 *g),
-            (void)a, (void)b, (void)d, (void)e, (void)f, (void)g)
-UNSUPPORTED(fmi3EnterEventMode, (fmi3Instance instance), (void)0)
-UNSUPPORTED(fmi3EnterContinuousTimeMode, (fmi3Instance instance), (void)0)
-UNSUPPORTED(fmi3CompletedIntegratorStep,
-            (fmi3Instance instance, fmi3Boolean no_prior, fmi3Boolean *event, fmi3Boolean *term), (void)no_prior,
-            (void)event, (void)term)
-UNSUPPORTED(fmi3SetTime, (fmi3Instance instance, fmi3Float64 t), (void)t)
-UNSUPPORTED(fmi3SetContinuousStates, (fmi3Instance instance, const fmi3Float64 x[], size_t n), (void)x, (void)n)
-UNSUPPORTED(fmi3GetContinuousStateDerivatives, (fmi3Instance instance, fmi3Float64 dx[], size_t n), (void)dx,
-            (void)n)
-UNSUPPORTED(fmi3GetEventIndicators, (fmi3Instance instance, fmi3Float64 z[], size_t n), (void)z, (void)n)
-UNSUPPORTED(fmi3GetContinuousStates, (fmi3Instance instance, fmi3Float64 x[], size_t n), (void)x, (void)n)
-UNSUPPORTED(fmi3GetNominalsOfContinuousStates, (fmi3Instance instance, fmi3Float64 x[], size_t n), (void)x, (void)n)
-UNSUPPORTED(fmi3GetNumberOfEventIndicators, (fmi3Instance instance, size_t *n), (void)n)
-UNSUPPORTED(fmi3GetNumberOfContinuousStates, (fmi3Instance instance, size_t *n), (void)n)
 UNSUPPORTED(fmi3GetOutputDerivatives,
             (fmi3Instance instance, const fmi3ValueReference vr[], size_t n, const fmi3Int32 o[], fmi3Float64 v[],
              size_t nv),
@@ -346,5 +328,109 @@ fmi3Status fmi3DoStep(fmi3Instance instance, fmi3Float64 t, fmi3Float64 h, fmi3B
         return fmi3Error;
     }
     *last_time = c->data.time;
+    return fmi3OK;
+}
+
+/* Model exchange: states [alpha1, alpha2, x, y, theta]; time events at the Purcell square's
+ * corners; no event indicators. */
+
+fmi3Status fmi3EnterEventMode(fmi3Instance instance)
+{
+    BEGIN(MASK_EnterEventMode, "fmi3EnterEventMode");
+    c->state = EventMode;
+    return fmi3OK;
+}
+
+fmi3Status fmi3UpdateDiscreteStates(fmi3Instance instance, fmi3Boolean *update_needed, fmi3Boolean *terminate,
+                                    fmi3Boolean *nominals_changed, fmi3Boolean *values_changed,
+                                    fmi3Boolean *next_defined, fmi3Float64 *next)
+{
+    int changed, defined;
+    double t;
+    BEGIN(MASK_NewDiscreteStates, "fmi3UpdateDiscreteStates");
+    if (!update_needed || !terminate || !nominals_changed || !values_changed || !next_defined || !next) {
+        instance_message(c, STATUS_ERROR, "fmi3UpdateDiscreteStates: output arguments must not be NULL");
+        return RESULT(instance_fail(c));
+    }
+    instance_new_discrete_states(c, &changed, &defined, &t);
+    *update_needed = fmi3False;
+    *terminate = fmi3False;
+    *nominals_changed = fmi3False;
+    *values_changed = changed ? fmi3True : fmi3False;
+    *next_defined = defined ? fmi3True : fmi3False;
+    *next = t;
+    return fmi3OK;
+}
+
+fmi3Status fmi3EnterContinuousTimeMode(fmi3Instance instance)
+{
+    BEGIN(MASK_EnterContinuousTimeMode, "fmi3EnterContinuousTimeMode");
+    c->state = ContinuousTimeMode;
+    return fmi3OK;
+}
+
+fmi3Status fmi3CompletedIntegratorStep(fmi3Instance instance, fmi3Boolean no_prior, fmi3Boolean *event,
+                                       fmi3Boolean *terminate)
+{
+    BEGIN(MASK_CompletedIntegratorStep, "fmi3CompletedIntegratorStep");
+    (void)no_prior;
+    if (!event || !terminate) return RESULT(instance_fail(c));
+    *event = fmi3False;
+    *terminate = fmi3False;
+    return fmi3OK;
+}
+
+fmi3Status fmi3SetTime(fmi3Instance instance, fmi3Float64 t)
+{
+    BEGIN(MASK_SetTime, "fmi3SetTime");
+    return RESULT(instance_set_time(c, t));
+}
+
+fmi3Status fmi3SetContinuousStates(fmi3Instance instance, const fmi3Float64 x[], size_t n)
+{
+    BEGIN(MASK_SetContinuousStates, "fmi3SetContinuousStates");
+    return RESULT(instance_set_states(c, x, n));
+}
+
+fmi3Status fmi3GetContinuousStateDerivatives(fmi3Instance instance, fmi3Float64 dx[], size_t n)
+{
+    BEGIN(MASK_GetContinuousStates, "fmi3GetContinuousStateDerivatives");
+    return RESULT(instance_get_derivatives(c, dx, n));
+}
+
+fmi3Status fmi3GetEventIndicators(fmi3Instance instance, fmi3Float64 z[], size_t n)
+{
+    BEGIN(MASK_GetContinuousStates, "fmi3GetEventIndicators");
+    (void)z;
+    if (n == 0) return fmi3OK;
+    instance_message(c, STATUS_ERROR, "fmi3GetEventIndicators: there are no event indicators, got n = %u", (unsigned)n);
+    return RESULT(instance_fail(c));
+}
+
+fmi3Status fmi3GetContinuousStates(fmi3Instance instance, fmi3Float64 x[], size_t n)
+{
+    BEGIN(MASK_GetContinuousStates, "fmi3GetContinuousStates");
+    return RESULT(instance_get_states(c, x, n));
+}
+
+fmi3Status fmi3GetNominalsOfContinuousStates(fmi3Instance instance, fmi3Float64 x[], size_t n)
+{
+    BEGIN(MASK_GetNominals, "fmi3GetNominalsOfContinuousStates");
+    return RESULT(instance_get_nominals(c, x, n));
+}
+
+fmi3Status fmi3GetNumberOfEventIndicators(fmi3Instance instance, size_t *n)
+{
+    BEGIN(ANY_STATE, "fmi3GetNumberOfEventIndicators");
+    if (!n) return RESULT(instance_fail(c));
+    *n = 0;
+    return fmi3OK;
+}
+
+fmi3Status fmi3GetNumberOfContinuousStates(fmi3Instance instance, size_t *n)
+{
+    BEGIN(ANY_STATE, "fmi3GetNumberOfContinuousStates");
+    if (!n) return RESULT(instance_fail(c));
+    *n = SWIMMER_STATES;
     return fmi3OK;
 }
