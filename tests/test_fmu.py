@@ -469,6 +469,15 @@ def test_model_exchange_rejects_misuse(built):
     bad = (c_double * 5)(0.1, 0.2, float("nan"), 0.0, 0.0)
     with pytest.raises(FMICallException):
         m.setContinuousStates(bad, 5)
+    from fmpy.fmi2 import FMU2Slave
+
+    _, cs = fmpy_instance(built["fmi2"], FMU2Slave, "cs")
+    cs_state = cs.getFMUstate()
+    initialized()
+    with pytest.raises(FMICallException):
+        m.setFMUstate(cs_state)  # a co-simulation state into a model-exchange instance
+    cs.freeFMUstate(cs_state)
+    cs.freeInstance()
     initialized()
     do_step = m.dll.fmi2DoStep  # not bound by fmpy's FMU2Model
     do_step.argtypes, do_step.restype = [c_void_p, c_double, c_double, c_int], c_int
