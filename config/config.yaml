@@ -8,7 +8,7 @@ regimes:
     length: 1
     aspect_ratio: 10
     fluid_density: 1
-    added_mass: paper
+    added_mass: paper # the workflow always runs the potential-flow variant beside it
 grid:
   half_width: 3.141592653589793 # shape-space range ±half_width rad
   optimization_points: 31 # nodes per axis for the coordinate optimization

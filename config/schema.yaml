@@ -19,12 +19,15 @@ properties:
       high_re:
         type: object
         additionalProperties: false
+        # links at the fluid density, as the paper and the FMU have them (body_density is an
+        # option of the Python API and CLI only); the main case uses the paper's printed
+        # rotational added mass and the workflow always runs the potential-flow variant beside
+        # it (results/high_re_potential_flow/) for the comparison
         properties:
           length: {type: number, exclusiveMinimum: 0}
           aspect_ratio: {type: number, exclusiveMinimum: 1}
           fluid_density: {type: number, exclusiveMinimum: 0}
-          body_density: {type: number, exclusiveMinimum: 0}
-          added_mass: {enum: [paper, potential_flow]}
+          added_mass: {enum: [paper], description: "the potential-flow variant always runs beside it"}
   grid:
     type: object
     additionalProperties: false

@@ -95,6 +95,11 @@ def test_schema_rejects_bad_config_naming_the_key(clean_run, tmp_path):
     result = run(repo, "--configfile", str(bad), check=False)
     assert result.returncode != 0
     assert "optimization_points" in result.stderr and "minimum of 5" in result.stderr
+    variant = tmp_path / "variant.yaml"  # the comparison variant runs anyway; the FMU needs both
+    variant.write_text("regimes:\n  high_re:\n    added_mass: potential_flow\n")
+    result = run(repo, "--configfile", "config/config.yaml", str(variant), check=False)
+    assert result.returncode != 0
+    assert "added_mass" in result.stderr and "'potential_flow' is not one of" in result.stderr
     assert (repo / "results/MANIFEST.sha256").stat().st_mtime_ns == before
 
 
