@@ -71,6 +71,16 @@ def test_outputs_exist_and_are_consistent(clean_run):
     assert "results/paper/paper.pdf" in result.stdout + result.stderr  # the run says where it is
 
 
+def test_report_has_every_figure_and_clean_captions(clean_run):
+    repo, _ = clean_run
+    result = run(repo, "--report", "results/report.html")
+    log = result.stdout + result.stderr
+    assert "ERROR/" not in log and "WARNING/" not in log, log[-2000:]  # docutils caption problems
+    html = (repo / "results/report.html").read_text(errors="replace")
+    for fig in ("fig1_model", "fig7_optimal_stroke", "fig9_added_mass"):
+        assert f"{fig}.png" in html
+
+
 def test_noop_rerun_does_nothing(clean_run):
     repo, _ = clean_run
     result = run(repo)
