@@ -2,7 +2,8 @@
  * LoadLibrary) and runs one of
  *   smoke GUID          Purcell cycle (a = 1, low Re) at step 0.01; prints "x y theta"
  *   misuse GUID         bad parameters, NaN input, illegal call order; prints "ok" if all rejected
- *   fuzz GUID N SEED    N random API call sequences (for ASan/UBSan); prints "ok"
+ *   fuzz GUID N SEED    N random API call sequences, co-simulation and model exchange (for
+ *                       ASan/UBSan); prints "ok"
  *   cycles GUID N       N instantiate / state / serialize / free cycles (for valgrind); prints "ok"
  *   bench GUID N        N communication steps of the low-Re Purcell gait; prints steps per second
  * usage: fmi2_driver LIBRARY MODE GUID [N [SEED]] */
@@ -44,6 +45,14 @@ static struct {
     fmi2SerializedFMUstateSizeTYPE *SerializedFMUstateSize;
     fmi2SerializeFMUstateTYPE *SerializeFMUstate;
     fmi2DeSerializeFMUstateTYPE *DeSerializeFMUstate;
+    fmi2SetTimeTYPE *SetTime;
+    fmi2SetContinuousStatesTYPE *SetContinuousStates;
+    fmi2GetContinuousStatesTYPE *GetContinuousStates;
+    fmi2GetDerivativesTYPE *GetDerivatives;
+    fmi2NewDiscreteStatesTYPE *NewDiscreteStates;
+    fmi2EnterEventModeTYPE *EnterEventMode;
+    fmi2EnterContinuousTimeModeTYPE *EnterContinuousTimeMode;
+    fmi2CompletedIntegratorStepTYPE *CompletedIntegratorStep;
 } F;
 
 static int errors_logged;
@@ -105,6 +114,14 @@ static int load(const char *path)
     LOADSYM(SerializedFMUstateSize);
     LOADSYM(SerializeFMUstate);
     LOADSYM(DeSerializeFMUstate);
+    LOADSYM(SetTime);
+    LOADSYM(SetContinuousStates);
+    LOADSYM(GetContinuousStates);
+    LOADSYM(GetDerivatives);
+    LOADSYM(NewDiscreteStates);
+    LOADSYM(EnterEventMode);
+    LOADSYM(EnterContinuousTimeMode);
+    LOADSYM(CompletedIntegratorStep);
     return 0;
 }
 
@@ -212,7 +229,8 @@ static int fuzz(const char *guid, int n, unsigned seed)
     int k;
     const double specials[] = {0.0, 1.0, -1.0, 1e300, -1e-300, NAN, INFINITY, 0.5, 2.25, 10.0};
     for (k = 0; k < n; ++k) {
-        fmi2Component c = F.Instantiate("fuzz", fmi2CoSimulation, guid, "", &callbacks, 0, 0);
+        const fmi2Type type = k % 2 ? fmi2ModelExchange : fmi2CoSimulation;
+        fmi2Component c = F.Instantiate("fuzz", type, guid, "", &callbacks, 0, 0);
         fmi2FMUstate st = NULL;
         double t = 0.0;
         int calls;
@@ -222,11 +240,16 @@ static int fuzz(const char *guid, int n, unsigned seed)
             F.ExitInitializationMode(c);
         }
         for (calls = 0; calls < 40; ++calls) {
-            const int op = (int)(uniform(&seed) * 12);
+            const int op = (int)(uniform(&seed) * 20);
             fmi2ValueReference vr[1];
-            fmi2Real r[1];
+            fmi2Real r[1], x[5];
             fmi2Integer i[1];
-            vr[0] = (fmi2ValueReference)(uniform(&seed) * 34);
+            fmi2EventInfo info;
+            fmi2Boolean b1, b2;
+            const size_t nx = uniform(&seed) < 0.9 ? 5 : (size_t)(uniform(&seed) * 7);
+            int j;
+            for (j = 0; j < 5; ++j) x[j] = specials[(int)(uniform(&seed) * 10)];
+            vr[0] = (fmi2ValueReference)(uniform(&seed) * 42);
             r[0] = specials[(int)(uniform(&seed) * 10)];
             i[0] = (int)(uniform(&seed) * 5) - 1;
             switch (op) {
@@ -241,6 +264,14 @@ static int fuzz(const char *guid, int n, unsigned seed)
             case 8: F.GetFMUstate(c, &st); break;
             case 9: if (st) F.SetFMUstate(c, st); break;
             case 10: F.SetupExperiment(c, 0, 0, r[0], 0, 0); break;
+            case 11: F.SetTime(c, t + uniform(&seed) * 0.1); break;
+            case 12: F.SetContinuousStates(c, x, nx > 5 ? 5 : nx); break;
+            case 13: F.GetContinuousStates(c, x, nx > 5 ? 5 : nx); break;
+            case 14: F.GetDerivatives(c, x, nx > 5 ? 5 : nx); break;
+            case 15: F.NewDiscreteStates(c, &info); break;
+            case 16: F.EnterEventMode(c); break;
+            case 17: F.EnterContinuousTimeMode(c); break;
+            case 18: F.CompletedIntegratorStep(c, fmi2True, &b1, &b2); break;
             default: F.GetInteger(c, vr, 1, i); break;
             }
             {
