@@ -256,7 +256,7 @@ def run_sweep(
         for r in rows:
             w.writerow({k: repr(float(v)) for k, v in r.items()})
     tmp.replace(out)
-    summary = {"regime": regime, "parameters": params, **summarize(rows)}
+    summary = {"regime": regime, "parameters": params, "tolerance": tol, **summarize(rows)}
     summary_out.write_text(json.dumps(summary, indent=2, sort_keys=True) + "\n")
     progress(
         f"{regime}: sweep of {len(rows)} amplitudes in {time.perf_counter() - t0:.2f} s → {out}"

@@ -15,6 +15,11 @@
 #let S = N.strokes
 #let r(x, d: 3) = str(calc.round(x, digits: d))
 #let pct(x) = str(calc.round(100 * x, digits: 2)) + " %"
+#let sci(x) = {
+  let e = calc.floor(calc.log(x, base: 10) + 1e-9)
+  let m = calc.round(x / calc.pow(10.0, e), digits: 2)
+  if m == 1 { $10^(#e)$ } else { $#m times 10^(#e)$ }
+}
 
 #let fig(name, caption) = figure(
   image("/results/figures/" + name + ".png", width: 100%),
@@ -103,7 +108,7 @@ orientation of #r(low.coordinates_check.rms_mean_orientation) rad (@fig4, @fig5)
 = Purcell's stroke
 
 Clockwise squares $(a, a) -> (a, -a) -> (-a, -a) -> (-a, a)$ were integrated exactly on
-$S E(2)$ (Magnus integrator, tolerance $10^(-10)$). At low Re the forward displacement peaks at
+$S E(2)$ (Magnus integrator, tolerance #sci(low.tolerance) body lengths). At low Re the forward displacement peaks at
 $a = #r(low.peak_amplitude)$ rad (#r(low.peak_dx, d: 4) body lengths per cycle) and reverses
 sign at $a approx #r(low.sign_reversal_amplitude)$ rad, as Becker et al. found; at high Re
 the peak is at $a = #r(high.peak_amplitude)$ rad (#r(high.peak_dx, d: 4) body lengths) and the
@@ -180,4 +185,5 @@ $rho (a^2 - b^2)^2$, the peak of $|"curl" arrow(A)^theta|$ changes from
 
 Everything above was produced by `snakemake --cores all` from a clean clone: the derivation
 (SymPy, cached), C code generation, coordinate optimization, the Purcell sweep, the figures
-and this document. `results/MANIFEST.sha256` lists checksums of every figure, table and this PDF.
+and this document. `results/MANIFEST.sha256` lists checksums of every figure, table, the
+generated code, the FMUs and this PDF.
