@@ -216,6 +216,13 @@ def _attrs(v: Variable, starts: dict[str, float]) -> str:
     return " ".join(a)
 
 
+def _timing(v: Variable) -> tuple[str, str]:
+    """variability and the initial attribute (with its leading space, or empty) of a variable."""
+    if v.causality == "parameter":
+        return "fixed", ' initial="exact"'
+    return "continuous", ' initial="calculated"' if v.causality in ("output", "local") else ""
+
+
 def _log_categories() -> list[str]:
     return [
         "  <LogCategories>",
@@ -276,10 +283,7 @@ def model_description_fmi2(
         "  <ModelVariables>",
     ]
     for i, v in enumerate(VARIABLES, 1):
-        variability = "fixed" if v.causality == "parameter" else "continuous"
-        initial = {"parameter": ' initial="exact"', "output": ' initial="calculated"'}.get(
-            v.causality, ' initial="calculated"' if v.causality == "local" else ""
-        )
+        variability, initial = _timing(v)
         out.append(f"    <!-- index {i} -->")
         out.append(
             f'    <ScalarVariable name="{v.name}" valueReference="{value_reference(v)}" description="{escape(v.description)}" '
@@ -327,10 +331,7 @@ def model_description_fmi3(guid_text: str, documentation: str, starts: dict[str,
         '    <Float64 name="time" valueReference="0" causality="independent" variability="continuous" unit="s" description="simulation time"/>',
     ]
     for v in VARIABLES:
-        variability = "fixed" if v.causality == "parameter" else "continuous"
-        initial = {"parameter": ' initial="exact"', "output": ' initial="calculated"'}.get(
-            v.causality, ' initial="calculated"' if v.causality == "local" else ""
-        )
+        variability, initial = _timing(v)
         tag = "Float64" if v.type == "Real" else "Int32"
         out.append(
             f'    <{tag} name="{v.name}" valueReference="{value_reference(v)}" description="{escape(v.description)}" '
