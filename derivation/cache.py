@@ -11,6 +11,7 @@ import json
 import os
 import pickle
 import sys
+from collections.abc import Callable
 from importlib.metadata import version
 from pathlib import Path
 from typing import Any
@@ -59,3 +60,12 @@ def store(name: str, inputs: dict[str, Any], value: Any) -> Path:
         pickle.dump(value, f, protocol=pickle.HIGHEST_PROTOCOL)
     tmp.replace(path)  # atomic: a killed run never leaves a half-written entry
     return path
+
+
+def memoize(name: str, inputs: dict[str, Any], compute: Callable[[], Any]) -> Any:
+    """The cached value for ``inputs``, or ``compute()`` stored under ``name`` on a miss."""
+    value = load(name, inputs)
+    if value is None:
+        value = compute()
+        store(name, inputs, value)
+    return value

@@ -33,15 +33,14 @@ class Geometry:
 def evaluator_source(regime: str, variant: dict[str, str]) -> str:
     """Source of the generated numpy module of a derivation (cached; derived on a miss)."""
     inputs = {**structure(regime, variant), "artefact": "numpy"}
-    name = "-".join(inputs.values())
-    source = cache.load(name, inputs)
-    if source is None:
+
+    def compute():
         from .codegen import generate_numpy
         from .swimmer import derive
 
-        source = generate_numpy(derive(regime, **variant))
-        cache.store(name, inputs, source)
-    return source
+        return generate_numpy(derive(regime, **variant))
+
+    return cache.memoize("-".join(inputs.values()), inputs, compute)
 
 
 def numeric_swimmer(regime: str, **params: Any) -> "NumericSwimmer":
@@ -70,7 +69,6 @@ class NumericSwimmer:
         if namespace["STRUCTURE"]["regime"] != regime:
             raise ValueError(f"generated code is for {namespace['STRUCTURE']}, not {regime}")
         self.regime = regime
-        self.structure = namespace["STRUCTURE"]
         self.values = dict(values)
         self._n = namespace["N_BASE"]
         self._code = namespace

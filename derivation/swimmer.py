@@ -145,15 +145,14 @@ def derive(regime: str, **options: Any) -> SwimmerDerivation:
     params = resolve(regime, **options)
     variant = {name: params[name] for name in STRUCTURAL[regime]}
     inputs = structure(regime, variant)
-    name = "-".join(inputs.values())
-    cached = cache.load(name, inputs)
-    if cached is None:
+
+    def compute():
         poses, jac = three_link_chain()
         ten = link_tensors(regime, variant)
         form = connection_and_metric(assemble(jac, ten), ALPHA, list(SYMBOLS[regime].values()))
-        cached = (tuple(poses), tuple(jac), tuple(ten), form)
-        cache.store(name, inputs, cached)
-    poses, jac, ten, form = cached
+        return tuple(poses), tuple(jac), tuple(ten), form
+
+    poses, jac, ten, form = cache.memoize("-".join(inputs.values()), inputs, compute)
     numeric_defaults = {k: v for k, v in options.items() if k not in STRUCTURAL[regime]}
     return SwimmerDerivation(regime, variant, poses, jac, ten, form, numeric_defaults)
 
