@@ -10,6 +10,7 @@ File formats (stable names; displacements in body lengths, angles in radians):
 """
 
 import csv
+import io
 import json
 import sys
 import time
@@ -49,6 +50,14 @@ def _save_npz(path: Path, **arrays) -> None:
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(path.name + ".tmp.npz")
     np.savez_compressed(tmp, **arrays)
+    tmp.replace(path)
+
+
+def _save_text(path: Path, text: str) -> None:
+    """Write atomically (see :func:`_save_npz`)."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(text)
     tmp.replace(path)
 
 
@@ -173,9 +182,8 @@ def run_shapes(regime: str, params: dict, coords: OptimizedCoordinates, shapes, 
                 "frame": h.tolist(),
             }
         )
-    out.parent.mkdir(parents=True, exist_ok=True)
     record = {"regime": regime, "parameters": params, "half_length": half, "shapes": items}
-    out.write_text(json.dumps(record, indent=1) + "\n")
+    _save_text(out, json.dumps(record, indent=1) + "\n")
     progress(f"{regime}: wrote {out} ({len(items)} shapes)")
 
 
@@ -248,16 +256,14 @@ def run_sweep(
     for i, a in enumerate(amplitudes, 1):
         rows.append(purcell_row(numeric, coords, float(a), tol, length))
         progress(f"{regime}: Purcell a={a:.4g} ({i}/{len(amplitudes)}) dx={rows[-1]['dx']:+.6f}")
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_name(out.name + ".tmp")
-    with tmp.open("w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=SWEEP_COLUMNS, lineterminator="\n")
-        w.writeheader()
-        for r in rows:
-            w.writerow({k: repr(float(v)) for k, v in r.items()})
-    tmp.replace(out)
+    table = io.StringIO()
+    w = csv.DictWriter(table, fieldnames=SWEEP_COLUMNS, lineterminator="\n")
+    w.writeheader()
+    for r in rows:
+        w.writerow({k: repr(float(v)) for k, v in r.items()})
+    _save_text(out, table.getvalue())
     summary = {"regime": regime, "parameters": params, "tolerance": tol, **summarize(rows)}
-    summary_out.write_text(json.dumps(summary, indent=2, sort_keys=True) + "\n")
+    _save_text(summary_out, json.dumps(summary, indent=2, sort_keys=True) + "\n")
     progress(
         f"{regime}: sweep of {len(rows)} amplitudes in {time.perf_counter() - t0:.2f} s → {out}"
     )
@@ -319,7 +325,6 @@ def run_optimal_strokes(
         )
     result["objectives"] = objectives
     result["comparison"] = optimal.best_circle_and_square(numeric, coords, tol, w)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps(result, indent=1) + "\n")
+    _save_text(out, json.dumps(result, indent=1) + "\n")
     progress(f"{regime}: wrote {out}")
     return result

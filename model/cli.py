@@ -39,6 +39,12 @@ def amplitudes(text: str) -> np.ndarray:
     return values
 
 
+def _params_and_coordinates(args):
+    """Validated parameters and the optimized coordinates made for them (--coordinates)."""
+    params = _params(args)
+    return params, analysis.load_coordinates(Path(args.coordinates), args.regime, params)
+
+
 def optimize_cmd(args) -> int:
     grid = Grid(args.points, args.half_width)
     analysis.run_optimize(args.regime, _params(args), grid, Path(args.out))
@@ -46,16 +52,14 @@ def optimize_cmd(args) -> int:
 
 
 def fields_cmd(args) -> int:
-    params = _params(args)
-    coords = analysis.load_coordinates(Path(args.coordinates), args.regime, params)
+    params, coords = _params_and_coordinates(args)
     analysis.run_fields(args.regime, params, coords, args.points, Path(args.out))
     return 0
 
 
 def sweep_cmd(args) -> int:
-    params = _params(args)
     amps = amplitudes(args.amplitudes)
-    coords = analysis.load_coordinates(Path(args.coordinates), args.regime, params)
+    params, coords = _params_and_coordinates(args)
     if amps.max() > coords.grid.half_width:
         raise ParameterError(
             f"Purcell amplitude {amps.max():g} lies outside the optimized-coordinate grid "
@@ -68,8 +72,7 @@ def sweep_cmd(args) -> int:
 
 
 def shapes_cmd(args) -> int:
-    params = _params(args)
-    coords = analysis.load_coordinates(Path(args.coordinates), args.regime, params)
+    params, coords = _params_and_coordinates(args)
     pairs = []
     for item in args.shape:
         try:
@@ -82,22 +85,23 @@ def shapes_cmd(args) -> int:
 
 
 def strokes_cmd(args) -> int:
-    params = _params(args)
-    coords = analysis.load_coordinates(Path(args.coordinates), args.regime, params)
+    params, coords = _params_and_coordinates(args)
     analysis.run_optimal_strokes(
         args.regime, params, coords, args.order, args.joint_limit, args.tolerance, Path(args.out)
     )
     return 0
 
 
-def _common(p: argparse.ArgumentParser) -> None:
+def _common(p: argparse.ArgumentParser, coordinates: bool = True) -> None:
     p.add_argument("regime", choices=REGIMES)
     p.add_argument("--param", action="append", default=[], metavar="NAME=VALUE")
+    if coordinates:
+        p.add_argument("--coordinates", required=True, help="optimized_coordinates.npz")
 
 
 def add_commands(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("optimize", help="optimized coordinates β(r) on a grid")
-    _common(p)
+    _common(p, coordinates=False)
     p.add_argument("--points", type=int, default=31, help="grid nodes per axis (default 31)")
     p.add_argument("--half-width", type=float, default=np.pi, help="grid range ±W rad (default π)")
     p.add_argument("--out", required=True)
@@ -105,21 +109,18 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
 
     f = sub.add_parser("fields", help="connection fields and height functions, both coordinates")
     _common(f)
-    f.add_argument("--coordinates", required=True, help="optimized_coordinates.npz")
     f.add_argument("--points", type=int, default=61, help="evaluation grid nodes per axis")
     f.add_argument("--out", required=True)
     f.set_defaults(func=fields_cmd)
 
     h = sub.add_parser("shapes", help="swimmer link positions at shapes, both frames (figures)")
     _common(h)
-    h.add_argument("--coordinates", required=True)
     h.add_argument("--shape", action="append", required=True, metavar="ALPHA1,ALPHA2")
     h.add_argument("--out", required=True)
     h.set_defaults(func=shapes_cmd)
 
     o = sub.add_parser("strokes", help="optimal strokes (efficiency, max displacement, ellipse)")
     _common(o)
-    o.add_argument("--coordinates", required=True)
     o.add_argument("--order", type=int, default=4, help="Fourier order (default 4)")
     o.add_argument(
         "--joint-limit", type=float, default=1.5, help="|α_i| bound for max displacement"
@@ -130,7 +131,6 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
 
     s = sub.add_parser("sweep", help="Purcell amplitude sweep (paper §6.1)")
     _common(s)
-    s.add_argument("--coordinates", required=True)
     s.add_argument("--amplitudes", default="0:2.25:0.125")
     s.add_argument("--tolerance", type=float, default=1e-10)
     s.add_argument("--out", required=True)
