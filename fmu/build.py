@@ -17,6 +17,7 @@ import sys
 import tempfile
 import zipfile
 from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass
 from pathlib import Path
 
 import fmpy
@@ -50,11 +51,23 @@ COMMON_SOURCES = (
     "swimgeom_low_re.c",
     "swimgeom_high_re.c",
 )
-#: (platform folder per FMI version 2, 3), compiler, compile flags, link flags, binary suffix
+OUR_HEADERS = ("instance.h", "swimmer.h")
+FMUS = {2: "ThreeLinkSwimmer.fmu", 3: "ThreeLinkSwimmer-fmi3.fmu"}
+
+
+@dataclass(frozen=True)
+class Platform:
+    folders: dict[int, str]  # binaries/<folder> by FMI version
+    compiler: str
+    cflags: tuple[str, ...]
+    ldflags: tuple[str, ...]
+    suffix: str
+
+
 PLATFORMS = (
-    (("linux64", "x86_64-linux"), "cc", ("-fPIC",), (), ".so"),
-    (
-        ("win64", "x86_64-windows"),
+    Platform({2: "linux64", 3: "x86_64-linux"}, "cc", ("-fPIC",), (), ".so"),
+    Platform(
+        {2: "win64", 3: "x86_64-windows"},
         MINGW,
         (),
         ("-static-libgcc", "-Wl,--no-insert-timestamp", "-Wl,--disable-auto-image-base"),
@@ -67,34 +80,37 @@ def _sources(fmi: int) -> list[str]:
     return [f"fmi{fmi}.c", *COMMON_SOURCES]
 
 
-def _compile_all(src: Path, platforms: list[tuple], versions: tuple[int, ...]) -> dict:
+def _compile_all(src: Path, platforms: list[Platform]) -> dict[tuple[str, int], Path]:
     """Compile each source once per platform (the FMI 2 and 3 binaries share all but their
-    adapter), concurrently, then link one binary per platform and version.
+    adapter), concurrently, then link one binary per platform and FMI version.
 
     The compiler runs in ``src`` with relative names, so no temporary path reaches a binary.
-    Returns {(platform, fmi): path of the linked binary}.
+    Returns {(binaries folder, FMI version): path of the linked binary}.
     """
+
+    def obj(platform: Platform, source: str) -> Path:
+        return src.parent / "objects" / platform.compiler / source.replace(".c", ".o")
+
     jobs = []
-    for _, cc, cflags, _, _ in platforms:
-        objects = src.parent / "objects" / cc
-        objects.mkdir(parents=True, exist_ok=True)
-        for name in [*COMMON_SOURCES, *(f"fmi{v}.c" for v in versions)]:
-            out = objects / name.replace(".c", ".o")
-            jobs.append([cc, *CFLAGS, *cflags, f"-I{HEADERS}", "-c", name, "-o", str(out)])
+    for p in platforms:
+        for name in [*COMMON_SOURCES, *(f"fmi{v}.c" for v in FMUS)]:
+            obj(p, name).parent.mkdir(parents=True, exist_ok=True)
+            flags = [*CFLAGS, *p.cflags, f"-I{HEADERS}"]
+            jobs.append([p.compiler, *flags, "-c", name, "-o", str(obj(p, name))])
     with ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
         for done in pool.map(lambda cmd: subprocess.run(cmd, cwd=src), jobs):
             if done.returncode:
                 raise RuntimeError(f"compiling the FMU failed: {' '.join(done.args)}")
     binaries = {}
-    for folders, cc, _, ldflags, suffix in platforms:
-        objects = src.parent / "objects" / cc
-        for fmi in versions:
-            out = src.parent / "binaries" / f"{folders[fmi - 2]}-fmi{fmi}{suffix}"
+    for p in platforms:
+        for fmi in FMUS:
+            # named as shipped: a DLL records its own file name in its export table
+            out = src.parent / "binaries" / p.folders[fmi] / f"ThreeLinkSwimmer{p.suffix}"
             out.parent.mkdir(parents=True, exist_ok=True)
-            objs = [str(objects / n.replace(".c", ".o")) for n in _sources(fmi)]
-            cmd = [cc, "-shared", *objs, "-o", str(out), *ldflags, "-lm"]
+            objs = [str(obj(p, n)) for n in _sources(fmi)]
+            cmd = [p.compiler, "-shared", *objs, "-o", str(out), *p.ldflags, "-lm"]
             subprocess.run(cmd, cwd=src, check=True)
-            binaries[folders[fmi - 2], fmi] = out
+            binaries[p.folders[fmi], fmi] = out
     return binaries
 
 
@@ -142,9 +158,8 @@ def _zip(folder: Path, target: Path) -> None:
     tmp.replace(target)
 
 
-def build(
-    codegen: Path, coordinates: list[Path], out: Path, versions: tuple[int, ...] = (2, 3)
-) -> list[Path]:
+def build(codegen: Path, coordinates: list[Path], out: Path) -> list[Path]:
+    """Both FMUs under ``out`` (see the module docstring); returns their paths."""
     read = _read_tables(coordinates)
     starts = {"drag_ratio": read[0][0]["drag_ratio"], "aspect_ratio": read[1][0]["aspect_ratio"]}
     generated = {name: (codegen / name).read_text() for name in GENERATED}
@@ -157,7 +172,7 @@ def build(
     payload += repr(variables.VARIABLES)
     token = variables.guid(payload)
     docs = index_html(token, starts)
-    platforms = [p for p in PLATFORMS if shutil.which(p[1])]
+    platforms = [p for p in PLATFORMS if shutil.which(p.compiler)]
     if len(platforms) < len(PLATFORMS):
         say(
             f"{MINGW} is not installed, so there are no Windows binaries"
@@ -168,21 +183,18 @@ def build(
         work = Path(tmp)
         src = work / "sources"
         src.mkdir()
-        for s in sorted({*_sources(2), *_sources(3), "instance.h", "swimmer.h"} - set(generated)):
+        for s in sorted({*_sources(2), *_sources(3), *OUR_HEADERS} - set(generated)):
             shutil.copy2(SRC / s, src / s)
         for n, text in generated.items():
             (src / n).write_text(text)
         (src / "beta_tables.h").write_text(beta)
         (src / "config.h").write_text(variables.config_h(token, starts))
-        binaries = _compile_all(src, platforms, versions)
-        for fmi, name in ((2, "ThreeLinkSwimmer.fmu"), (3, "ThreeLinkSwimmer-fmi3.fmu")):
-            if fmi not in versions:
-                continue
+        binaries = _compile_all(src, platforms)
+        for fmi, name in FMUS.items():
             root = work / f"fmi{fmi}"
             (root / "sources").mkdir(parents=True)
-            for s in [*_sources(fmi), *sorted(set(GENERATED) - set(_sources(fmi)))]:
-                shutil.copy2(src / s, root / "sources" / s)
-            for s in ("instance.h", "swimmer.h", "beta_tables.h", "config.h"):
+            shipped = {*_sources(fmi), *GENERATED, *OUR_HEADERS, "beta_tables.h", "config.h"}
+            for s in sorted(shipped):
                 shutil.copy2(src / s, root / "sources" / s)
             if fmi == 2:
                 md = variables.model_description_fmi2(token, DESCRIPTION, _sources(2), starts)
@@ -196,7 +208,7 @@ def build(
             (root / "documentation" / "index.html").write_text(docs)
             for (folder, version), binary in binaries.items():
                 if version == fmi:
-                    target = root / "binaries" / folder / f"ThreeLinkSwimmer{binary.suffix}"
+                    target = root / "binaries" / folder / binary.name
                     target.parent.mkdir(parents=True)
                     shutil.copy2(binary, target)
             say(f"FMI {fmi}: built {', '.join(f for f, v in binaries if v == fmi)}")
