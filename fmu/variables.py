@@ -183,7 +183,7 @@ def config_h(guid_text: str, starts: dict[str, float]) -> str:
     return "\n".join(lines)
 
 
-def _units(fmi: int) -> list[str]:
+def _units() -> list[str]:
     base = {
         "m": 'm="1"',
         "rad": 'rad="1"',
@@ -248,12 +248,17 @@ DEPENDENCIES = {
 }
 
 
-def _fmi2_unknown(v: Variable) -> str:
+def _dependencies(v: Variable) -> str:
+    """dependencies and dependenciesKind attributes (value references = FMI 2 indices)."""
     deps = [value_reference(by_name(n)) for n in DEPENDENCIES[v.name]]
     return (
-        f'      <Unknown index="{value_reference(v)}" dependencies="{" ".join(map(str, deps))}" '
-        f'dependenciesKind="{" ".join(["dependent"] * len(deps))}"/>'
+        f'dependencies="{" ".join(map(str, deps))}" '
+        f'dependenciesKind="{" ".join(["dependent"] * len(deps))}"'
     )
+
+
+def _fmi2_unknown(v: Variable) -> str:
+    return f'      <Unknown index="{value_reference(v)}" {_dependencies(v)}/>'
 
 
 def model_description_fmi2(
@@ -277,7 +282,7 @@ def model_description_fmi2(
         f'  <CoSimulation modelIdentifier="{MODEL_NAME}" canHandleVariableCommunicationStepSize="true" {common}>',
         *files,
         "  </CoSimulation>",
-        *_units(2),
+        *_units(),
         *_log_categories(),
         '  <DefaultExperiment startTime="0" stopTime="1" stepSize="0.01"/>',
         "  <ModelVariables>",
@@ -324,7 +329,7 @@ def model_description_fmi3(guid_text: str, documentation: str, starts: dict[str,
         f'  description="{escape(documentation)}" generationTool="swimgeom" variableNamingConvention="structured">',
         f'  <ModelExchange modelIdentifier="{MODEL_NAME}" needsCompletedIntegratorStep="false" {state}/>',
         f'  <CoSimulation modelIdentifier="{MODEL_NAME}" canHandleVariableCommunicationStepSize="true" {state} providesIntermediateUpdate="false" hasEventMode="false"/>',
-        *_units(3),
+        *_units(),
         *_log_categories(),
         '  <DefaultExperiment startTime="0" stopTime="1" stepSize="0.01"/>',
         "  <ModelVariables>",
@@ -344,11 +349,7 @@ def model_description_fmi3(guid_text: str, documentation: str, starts: dict[str,
         ("ContinuousStateDerivative", [v for v in VARIABLES if v.derivative is not None]),
     ):
         for v in vs:
-            deps = [value_reference(by_name(n)) for n in DEPENDENCIES[v.name]]
-            out.append(
-                f'    <{element} valueReference="{value_reference(v)}" dependencies="{" ".join(map(str, deps))}" '
-                f'dependenciesKind="{" ".join(["dependent"] * len(deps))}"/>'
-            )
+            out.append(f'    <{element} valueReference="{value_reference(v)}" {_dependencies(v)}/>')
     for v in VARIABLES:
         if v.causality == "output" or v.derivative is not None:
             out.append(f'    <InitialUnknown valueReference="{value_reference(v)}"/>')
