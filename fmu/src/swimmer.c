@@ -98,29 +98,54 @@ static int connection(const SwimmerData *d, const double r[2], double A[6])
     }
 }
 
-/* Body velocity xi = -A(alpha) alpha_dot at (t, y). Returns -1 where A is singular or not finite. */
-static int xi_at(const SwimmerData *d, double t, const double y[5], double xi[3])
+/* Body velocity xi = -A(r) rdot. Returns -1 where A is singular or not finite. */
+static int xi_of(const SwimmerData *d, const double r[2], const double rdot[2], double xi[3])
 {
-    double r[2], rdot[2], A[6];
+    double A[6];
     int i;
-    shape_at(d, t, y, r, rdot);
     if (connection(d, r, A) != 0) return -1;
     for (i = 0; i < 3; ++i) xi[i] = -(A[2 * i] * rdot[0] + A[2 * i + 1] * rdot[1]);
     return 0;
 }
 
-void swimmer_initialize(SwimmerData *d, double start_time)
+/* xi at (t, y). */
+static int xi_at(const SwimmerData *d, double t, const double y[5], double xi[3])
 {
     double r[2], rdot[2];
-    const double y0[5] = {d->alpha1_start, d->alpha2_start, 0, 0, 0};
+    shape_at(d, t, y, r, rdot);
+    return xi_of(d, r, rdot, xi);
+}
+
+/* Put a built-in gait's shape at time t into y (external inputs: y unchanged); 1 if it moved. */
+static int set_gait_shape(const SwimmerData *d, double t, double y[5])
+{
+    double r[2], rdot[2];
+    int moved;
+    if (d->gait == 0) return 0;
+    shape_at(d, t, y, r, rdot);
+    moved = r[0] != y[0] || r[1] != y[1];
+    y[0] = r[0];
+    y[1] = r[1];
+    return moved;
+}
+
+/* The Purcell square's next corner after t (corners every quarter period). */
+static double next_corner(const SwimmerData *d, double t)
+{
+    const double q = d->gait_period / 4.0;
+    return (floor(t / q + 1e-9) + 1.0) * q;
+}
+
+void swimmer_initialize(SwimmerData *d, double start_time)
+{
     d->time = start_time;
     d->step_size = 0.0;
-    shape_at(d, start_time, y0, r, rdot); /* built-in gaits are functions of the FMU time */
-    d->state[0] = r[0];
-    d->state[1] = r[1];
+    d->state[0] = d->alpha1_start;
+    d->state[1] = d->alpha2_start;
     d->state[2] = d->x_start;
     d->state[3] = d->y_start;
     d->state[4] = d->theta_start;
+    set_gait_shape(d, start_time, d->state); /* built-in gaits are functions of the FMU time */
 }
 
 /* Body velocity at time tau of a piece that starts at (t0, y0): built-in gaits are functions of
@@ -232,9 +257,8 @@ int swimmer_step(SwimmerData *d, double h, swimmer_logger log, void *env)
     memcpy(y, d->state, sizeof y);
     while (t < t_end) {
         double piece = t_end;
-        if (d->gait == 1) { /* split at the square's corners, every quarter period */
-            const double q = d->gait_period / 4.0;
-            const double next = (floor(t / q + 1e-9) + 1.0) * q;
+        if (d->gait == 1) { /* split at the square's corners */
+            const double next = next_corner(d, t);
             if (next < t_end - 1e-12 * fmax(1.0, fabs(t_end))) piece = next;
         }
         if (integrate_piece(d, t, piece, y, &h_next) != 0) {
@@ -243,12 +267,7 @@ int swimmer_step(SwimmerData *d, double h, swimmer_logger log, void *env)
         }
         t = piece;
     }
-    if (d->gait != 0) {
-        double r[2], rdot[2];
-        shape_at(d, t_end, y, r, rdot);
-        y[0] = r[0];
-        y[1] = r[1];
-    }
+    set_gait_shape(d, t_end, y);
     for (i = 0; i < 5; ++i)
         if (!isfinite(y[i])) {
             if (log) log(env, 1, "State became non-finite; the step was rejected and the state kept");
@@ -265,7 +284,7 @@ int swimmer_derivatives(const SwimmerData *d, double dx[SWIMMER_STATES])
     double r[2], rdot[2], xi[3];
     const double c = cos(d->state[4]), s = sin(d->state[4]);
     shape_at(d, d->time, d->state, r, rdot);
-    if (xi_at(d, d->time, d->state, xi) != 0) return -1;
+    if (xi_of(d, r, rdot, xi) != 0) return -1;
     dx[0] = rdot[0];
     dx[1] = rdot[1];
     dx[2] = c * xi[0] - s * xi[1];
@@ -276,22 +295,10 @@ int swimmer_derivatives(const SwimmerData *d, double dx[SWIMMER_STATES])
 
 int swimmer_event(SwimmerData *d, int *next_defined, double *next)
 {
-    double r[2], rdot[2];
-    int changed = 0;
-    *next_defined = 0;
-    *next = 0.0;
-    if (d->gait != 0) {
-        shape_at(d, d->time, d->state, r, rdot);
-        changed = r[0] != d->state[0] || r[1] != d->state[1];
-        d->state[0] = r[0];
-        d->state[1] = r[1];
-    }
-    if (d->gait == 1) { /* corners every quarter period */
-        const double q = d->gait_period / 4.0;
-        *next = (floor(d->time / q + 1e-9) + 1.0) * q;
-        *next_defined = isfinite(*next);
-    }
-    return changed;
+    const int moved = set_gait_shape(d, d->time, d->state);
+    *next = d->gait == 1 ? next_corner(d, d->time) : 0.0;
+    *next_defined = d->gait == 1 && isfinite(*next);
+    return moved;
 }
 
 int swimmer_frame_table_matches(const SwimmerData *d, const char **name, double *table_value)
