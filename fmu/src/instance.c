@@ -103,13 +103,13 @@ int instance_set_logging(Instance *c, int on, size_t n, const char *const catego
 int instance_exit_initialization(Instance *c)
 {
     const char *name;
-    double table;
+    double value, table;
     if (swimmer_validate(&c->data, model_logger, c) != 0) return instance_fail(c);
-    if (!swimmer_frame_table_matches(&c->data, &name, &table))
+    if (!swimmer_frame_table_matches(&c->data, &name, &value, &table))
         instance_message(c, STATUS_WARNING,
                          "x_opt, y_opt, theta_opt are NaN: this FMU's optimized-frame table is for %s = %g, "
                          "not %g; rebuild the FMU with the pipeline for that value",
-                         name, table, c->data.regime == 1 ? c->data.drag_ratio : c->data.aspect_ratio);
+                         name, table, value);
     swimmer_initialize(&c->data, c->data.time);
     c->state = c->model_exchange ? EventMode : StepComplete;
     return 0;

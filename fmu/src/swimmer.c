@@ -301,13 +301,14 @@ int swimmer_event(SwimmerData *d, int *next_defined, double *next)
     return moved;
 }
 
-int swimmer_frame_table_matches(const SwimmerData *d, const char **name, double *table_value)
+int swimmer_frame_table_matches(const SwimmerData *d, const char **name, double *value, double *table_value)
 {
-    const double value = d->regime == 1 ? d->drag_ratio : d->aspect_ratio;
+    const double here = d->regime == 1 ? d->drag_ratio : d->aspect_ratio;
     const double table = d->regime == 1 ? BETA_DRAG_RATIO : BETA_ASPECT_RATIO;
     if (name) *name = d->regime == 1 ? "drag_ratio" : "aspect_ratio";
+    if (value) *value = here;
     if (table_value) *table_value = table;
-    return fabs(value - table) <= 1e-12 * table;
+    return fabs(here - table) <= 1e-12 * table;
 }
 
 int swimmer_outputs(const SwimmerData *d, double xi[3], double opt[3])
@@ -316,7 +317,7 @@ int swimmer_outputs(const SwimmerData *d, double xi[3], double opt[3])
     const int table = d->regime == 1 ? 0 : (d->added_mass == 1 ? 1 : 2);
     int i, ok = xi_at(d, d->time, d->state, xi);
     if (ok != 0) xi[0] = xi[1] = xi[2] = NAN;
-    if (!swimmer_frame_table_matches(d, NULL, NULL) ||
+    if (!swimmer_frame_table_matches(d, NULL, NULL, NULL) ||
         beta_table_eval(table, d->state[0], d->state[1], beta) != 0) {
         opt[0] = opt[1] = opt[2] = NAN;
         return -1;

@@ -43,7 +43,8 @@ int swimmer_event(SwimmerData *d, int *next_defined, double *next);
  * opt is NaN when the embedded optimized-frame table is for another swimmer (see below). */
 int swimmer_outputs(const SwimmerData *d, double xi[3], double opt[3]);
 /* 1 if the optimized-frame table of the regime was computed for this drag ratio (low Re) or
- * aspect ratio (high Re), else 0 with *name and *table_value saying which value it was for. */
-int swimmer_frame_table_matches(const SwimmerData *d, const char **name, double *table_value);
+ * aspect ratio (high Re); *name, *value and *table_value (each may be NULL) say which parameter,
+ * its value here and the value the table is for. */
+int swimmer_frame_table_matches(const SwimmerData *d, const char **name, double *value, double *table_value);
 
 #endif
