@@ -57,9 +57,10 @@ def python_purcell(regime: int, amplitude: float, tol: float = 1e-12, **params) 
     ).displacement.tolist()
 
 
-def start_parameters(fmu: Path) -> dict[int, dict[str, float]]:
-    """The Python model's parameters of each regime that the FMU's start values describe."""
-    start = {v.name: v.start for v in fmpy.read_model_description(str(fmu)).modelVariables}
+def start_parameters(md) -> dict[int, dict[str, float]]:
+    """The Python model's parameters of each regime that an FMU's start values describe
+    (``md``: its fmpy model description)."""
+    start = {v.name: v.start for v in md.modelVariables}
     shared = {"length": float(start["length"])}
     return {
         1: {**shared, "drag_ratio": float(start["drag_ratio"])},
@@ -70,15 +71,19 @@ def start_parameters(fmu: Path) -> dict[int, dict[str, float]]:
 def run_checks(fmus: list[Path], out: Path, amplitude: float = 1.0) -> dict:
     report = {}
     failures = []
+    references = {}  # the Python cycle once per regime and parameters (both FMUs share them)
     for fmu in fmus:
         problems = validate_fmu(str(fmu))
         ok, _ = fmutool_check(fmu)
         sims = {}
-        params = start_parameters(fmu)
         md = fmpy.read_model_description(str(fmu))
+        params = start_parameters(md)
         kinds = {"CoSimulation": 1e-8, **({"ModelExchange": 1e-7} if md.modelExchange else {})}
         for regime in REGIMES:
-            ref = python_purcell(regime, amplitude, **params[regime])
+            case = (regime, tuple(sorted(params[regime].items())))
+            if case not in references:
+                references[case] = python_purcell(regime, amplitude, **params[regime])
+            ref = references[case]
             for kind, tol in kinds.items():
                 got = simulate_purcell(fmu, regime, amplitude, kind=kind)
                 err = max(abs(got[k] - v) for k, v in zip(("x", "y", "theta"), ref, strict=True))

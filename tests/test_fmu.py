@@ -89,9 +89,9 @@ def fmpy_instance(fmu: Path, cls, name: str):
 
 
 def python_displacement(regime: str, amplitude: float = 1.0) -> np.ndarray:
-    return gait.integrate(
-        gait.original_frame(derive(regime).numeric()), strokes.purcell_square(amplitude), tol=1e-12
-    ).displacement
+    """The Python model's Purcell displacement, as `fmu check` computes it."""
+    code = {name: number for number, name in checks.REGIMES.items()}[regime]
+    return np.array(checks.python_purcell(code, amplitude))
 
 
 @pytest.mark.parametrize("version", ["fmi2", "fmi3"])
