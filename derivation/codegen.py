@@ -2,7 +2,7 @@
 and as a numpy module.
 
 ``generate_c(derivation)`` returns ``(header, source)`` strings and ``generate_numpy`` the
-source of a Python module; nothing here touches disk but the cache (the caller writes files).
+source of a Python module; nothing here touches disk (the caller writes files).
 The parameters (the regime's symbols, e.g. L, k, r) are passed in a struct (C) or a dict of
 floats by symbol name (numpy); there are no globals and no allocation in C. Output is
 deterministic: CSE runs once per function over all its outputs with canonical ordering, and the
@@ -15,7 +15,6 @@ Layouts (row-major): A[6] is 3×2 (rows x, y, θ; columns α1, α2), ξ = −A �
 import sympy as sp
 from sympy.printing.numpy import NumPyPrinter
 
-from . import cache
 from .parameters import SYMBOL_MEANING
 
 N_BASE = 11  # D, N_A (6), N_M (4)
@@ -110,12 +109,11 @@ N_BASE = {N_BASE}
 
 
 def generate_c(derivation) -> tuple[str, str]:
-    """(header, source) of the C99 evaluators for one derivation (cached like the derivation)."""
-    inputs = {**derivation.cache_inputs, "artefact": "c99"}
-    return cache.memoize(c_prefix(derivation) + "-c99", inputs, lambda: _generate_c(derivation))
+    """(header, source) of the C99 evaluators for one derivation.
 
-
-def _generate_c(derivation) -> tuple[str, str]:
+    Never cached: C ends up compiled into the FMUs, so it is printed afresh from the (data-only)
+    cached derivation each time (about 1 s for both regimes).
+    """
     prefix = c_prefix(derivation)
     params = list(derivation.free_parameters)
     guard = prefix.upper() + "_H"

@@ -16,7 +16,7 @@ from typing import Any
 
 import numpy as np
 
-from . import cache
+from . import cache, codecheck
 from .parameters import STRUCTURAL, resolve, structure, symbol_values
 
 
@@ -40,7 +40,11 @@ def evaluator_source(regime: str, variant: dict[str, str]) -> str:
 
         return generate_numpy(derive(regime, **variant))
 
-    return cache.memoize("-".join(inputs.values()), inputs, compute)
+    def decode(payload) -> str:
+        codecheck.load(payload, "<swimgeom cache>")  # raises UnsafeSource (a ValueError)
+        return payload
+
+    return cache.memoize("-".join(inputs.values()), inputs, compute, decode=decode)
 
 
 def numeric_swimmer(regime: str, **params: Any) -> "NumericSwimmer":
@@ -64,9 +68,8 @@ class NumericSwimmer:
     """
 
     def __init__(self, regime: str, source: str, values: dict[str, float]):
-        namespace: dict[str, Any] = {}
-        exec(compile(source, f"<swimgeom generated numpy: {regime}>", "exec"), namespace)
-        if namespace["STRUCTURE"]["regime"] != regime:
+        namespace = codecheck.load(source, f"<swimgeom generated numpy: {regime}>")
+        if namespace.get("STRUCTURE", {}).get("regime") != regime:
             raise ValueError(f"generated code is for {namespace['STRUCTURE']}, not {regime}")
         self.regime = regime
         self.values = dict(values)

@@ -13,7 +13,7 @@ from typing import Any
 
 import sympy as sp
 
-from . import cache, kinematics, tensors
+from . import cache, kinematics, serial, tensors
 from .connection import ClosedForm, assemble, connection_and_metric
 from .parameters import (
     PARAMETERS,
@@ -152,9 +152,47 @@ def derive(regime: str, **options: Any) -> SwimmerDerivation:
         form = connection_and_metric(assemble(jac, ten), ALPHA, list(SYMBOLS[regime].values()))
         return tuple(poses), tuple(jac), tuple(ten), form
 
-    poses, jac, ten, form = cache.memoize("-".join(inputs.values()), inputs, compute)
+    poses, jac, ten, form = cache.memoize(
+        "-".join(inputs.values()), inputs, compute, _encode, _decode
+    )
     numeric_defaults = {k: v for k, v in options.items() if k not in STRUCTURAL[regime]}
     return SwimmerDerivation(regime, variant, poses, jac, ten, form, numeric_defaults)
+
+
+def _encode(parts) -> dict:
+    poses, jac, ten, form = parts
+    return {
+        "link_poses": [serial.encode(m) for m in poses],
+        "link_jacobians": [serial.encode(m) for m in jac],
+        "link_tensors": [serial.encode(m) for m in ten],
+        "closed_form": [serial.encode(e) for e in form.pieces()],
+    }
+
+
+def _decode(payload: dict):
+    """The cached derivation's parts, checked for their shapes (serial.DecodeError if not)."""
+
+    def matrices(field: str, shape: tuple[int, int]) -> tuple[sp.Matrix, ...]:
+        items = tuple(serial.decode(t) for t in payload[field])
+        if len(items) != 3 or any(
+            not isinstance(m, sp.MatrixBase) or m.shape != shape for m in items
+        ):
+            raise serial.DecodeError(f"{field}: expected three {shape[0]}×{shape[1]} matrices")
+        return items
+
+    pieces = [serial.decode(t) for t in payload["closed_form"]]
+    per = 1 + 6 + 4  # D, N_A (3×2), N_M (2×2)
+    if len(pieces) != 3 * per or any(isinstance(e, sp.MatrixBase) for e in pieces):
+        raise serial.DecodeError("closed_form: expected 33 expressions")
+
+    def form(block: list) -> tuple:
+        return block[0], sp.Matrix(3, 2, block[1:7]), sp.Matrix(2, 2, block[7:11])
+
+    blocks = [form(pieces[i * per : (i + 1) * per]) for i in range(3)]
+    closed = ClosedForm(*blocks[0], tuple(blocks[1:]))
+    return matrices("link_poses", (3, 1)), matrices("link_jacobians", (3, 5)), (
+        matrices("link_tensors", (3, 3))
+    ), closed
 
 
 def entry_index(text: str) -> tuple[int, int]:

@@ -1,0 +1,234 @@
+"""The derivation cache holds data only: nothing placed in it runs, hangs or sticks."""
+
+import hashlib
+import json
+import os
+import pickle
+import subprocess
+import sys
+import textwrap
+
+import pytest
+import sympy as sp
+
+from swimgeom.derivation import cache, codecheck, derive, serial
+from swimgeom.derivation.numeric import evaluator_source, numeric_swimmer
+
+LOW = {"regime": "low_re", "drag_model": "rft"}
+LOW_NUMPY = {**LOW, "artefact": "numpy"}
+
+
+def entry(inputs: dict, prefix: str):
+    return cache.cache_dir() / f"{prefix}-{cache.key(inputs)}.json"
+
+
+def forged(inputs: dict, name: str, payload) -> str:
+    """A well-formed entry with a matching key and checksum: only the payload is hostile."""
+    body = json.dumps(payload, sort_keys=True)
+    return json.dumps(
+        {
+            "format": cache.FORMAT,
+            "name": name,
+            "key": cache.key(inputs),
+            "inputs": inputs,
+            "sha256": cache._sha256(body),
+            "payload": body,
+        }
+    )
+
+
+class Marker:
+    """Pickles to a call that creates a file: proof that unpickling ran code."""
+
+    def __init__(self, path):
+        self.path = str(path)
+
+    def __reduce__(self):
+        return (os.system, (f"touch {self.path}",))
+
+
+def run_inspect(env_cache, cwd=None) -> subprocess.CompletedProcess:
+    env = {**os.environ, "SWIMGEOM_CACHE": str(env_cache)}
+    return subprocess.run(
+        [sys.executable, "-m", "swimgeom.cli", "inspect", "low_re", "--at", "0.3", "0.2"],
+        env=env,
+        cwd=cwd,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+
+
+def legacy_key(inputs: dict) -> str:
+    """The key the pickle cache (format 1) used: the names the attack planted files under."""
+    blob = json.dumps(
+        {"inputs": inputs, "sympy": sp.__version__, "source": cache.source_fingerprint()},
+        sort_keys=True,
+    )
+    return hashlib.sha256(blob.encode()).hexdigest()[:20]
+
+
+def test_planted_pickles_are_never_loaded(tmp_path):
+    """The old attack: a pickle under a predictable name ran on `swimgeom inspect`."""
+    folder = tmp_path / "cache"
+    folder.mkdir()
+    marker = tmp_path / "pwned"
+    for name in ("low_re-rft", "low_re-rft-numpy"):
+        for k in (legacy_key(LOW), legacy_key(LOW_NUMPY), cache.key(LOW), cache.key(LOW_NUMPY)):
+            (folder / f"{name}-{k}.pickle").write_bytes(pickle.dumps(Marker(marker)))
+    out = run_inspect(folder)
+    assert out.returncode == 0, out.stderr
+    assert not marker.exists()
+
+
+def test_planted_generated_code_does_not_run(tmp_path, monkeypatch, capsys):
+    """A numpy-module entry with matching key and checksum but hostile source is refused,
+    recomputed and overwritten; the hostile line never runs."""
+    monkeypatch.setenv("SWIMGEOM_CACHE", str(tmp_path))
+    marker = tmp_path / "pwned"
+    good = evaluator_source("low_re", {"drag_model": "rft"})
+    hostile = good.replace(
+        "import numpy\n", f"import numpy\nimport os\nos.system('touch {marker}')\n"
+    )
+    path = entry(LOW_NUMPY, "low_re-rft-numpy")
+    path.write_text(forged(LOW_NUMPY, "low_re-rft-numpy", hostile))
+    a = numeric_swimmer("low_re").connection(0.3, 0.2)
+    assert not marker.exists()
+    assert "ignoring invalid derivation cache entry" in capsys.readouterr().err
+    assert json.loads(json.loads(path.read_text())["payload"]) == good  # healed
+    assert a[2, 0] == pytest.approx(derive("low_re").numeric().connection(0.3, 0.2)[2, 0])
+
+
+@pytest.mark.parametrize(
+    "content",
+    [
+        b"garbage",
+        b"12345",
+        json.dumps({"format": cache.FORMAT}).encode(),
+        forged(LOW, "low_re-rft", 12345).encode(),
+        forged(LOW, "low_re-rft", {"link_poses": [["Exec", "x"]]}).encode(),
+        forged({**LOW, "drag_model": "kinematic_snake"}, "low_re-rft", {}).encode(),
+    ],
+    ids=["garbage", "int", "fields-missing", "payload-int", "unknown-node", "other-key"],
+)
+def test_bad_entries_heal(tmp_path, monkeypatch, capsys, content):
+    monkeypatch.setenv("SWIMGEOM_CACHE", str(tmp_path))
+    d = derive("low_re")
+    path = entry(LOW, "low_re-rft")
+    path.write_bytes(content)
+    again = derive("low_re")
+    assert again.local_connection == d.local_connection
+    assert "ignoring invalid derivation cache entry" in capsys.readouterr().err
+    derive("low_re")  # the entry was overwritten with a valid one: no second warning
+    assert "ignoring" not in capsys.readouterr().err
+
+
+def test_fifo_and_symlink_entries_neither_hang_nor_redirect(tmp_path, monkeypatch):
+    monkeypatch.setenv("SWIMGEOM_CACHE", str(tmp_path))
+    victim = tmp_path / "victim.txt"
+    victim.write_text("keep me")
+    os.mkfifo(entry(LOW, "low_re-rft"))
+    os.symlink(victim, entry(LOW_NUMPY, "low_re-rft-numpy"))
+    out = run_inspect(tmp_path)  # a FIFO opened for reading would block forever
+    assert out.returncode == 0, out.stderr
+    assert victim.read_text() == "keep me"  # the link was replaced, not written through
+    assert not entry(LOW_NUMPY, "low_re-rft-numpy").is_symlink()
+
+
+@pytest.mark.parametrize("kind", ["file", "under-file"])
+def test_unusable_cache_warns_once_and_computes(tmp_path, kind):
+    blocker = tmp_path / "a-file"
+    blocker.write_text("x")
+    where = blocker if kind == "file" else blocker / "cache"
+    out = run_inspect(where)
+    assert out.returncode == 0, out.stderr
+    assert json.loads(out.stdout)["A"][2][0] == pytest.approx(-0.2567237185088817)
+    assert out.stderr.count("is not usable") == 1 and "going on without caching" in out.stderr
+
+
+def test_empty_cache_variable_means_the_default(tmp_path):
+    out = run_inspect("", cwd=tmp_path)
+    assert out.returncode == 0, out.stderr
+    assert list((tmp_path / "results" / "cache" / "derivation").glob("low_re-rft-*.json"))
+    assert [p.name for p in tmp_path.iterdir()] == ["results"]
+
+
+@pytest.mark.parametrize("regime", ["low_re", "high_re"])
+def test_serial_round_trip_is_exact(regime):
+    d = derive(regime)
+    for obj in (*d.link_poses, *d.link_jacobians, *d.link_tensors, *d.closed_form.pieces()):
+        back = serial.decode(json.loads(json.dumps(serial.encode(obj))))
+        assert back == obj and sp.srepr(back) == sp.srepr(obj)
+
+
+@pytest.mark.parametrize(
+    "tree",
+    [["Exec", "1"], ["S", "x", {"__class__": True}], ["Q", 1, 0], ["Q", 10**300, 1], "x", None],
+)
+def test_serial_refuses_what_it_does_not_know(tree):
+    with pytest.raises(serial.DecodeError):
+        serial.decode(tree)
+
+
+GOOD = '''\
+"""doc"""
+import numpy
+STRUCTURE = {'regime': 'low_re'}
+N_BASE = 1
+def base(alpha1, alpha2, p):
+    """doc"""
+    L = p['L']
+    t0 = numpy.cos(alpha1)**2 - 2*L/3
+    return [t0, -t0**(-1), numpy.pi]
+'''
+
+
+def test_codecheck_accepts_the_generated_form():
+    ns = codecheck.load(GOOD, "good")
+    assert ns["base"](0.0, 0.0, {"L": 3.0}) == pytest.approx([-1.0, 1.0, 3.141592653589793])
+
+
+@pytest.mark.parametrize(
+    "edit",
+    [
+        ("import numpy", "import os"),
+        ("import numpy", "import numpy as os"),
+        ("import numpy", "from numpy import cos"),
+        ("numpy.cos(alpha1)", "numpy.os.system('x')"),
+        ("numpy.cos(alpha1)", "__import__('os')"),
+        ("numpy.cos(alpha1)", "open('/etc/passwd')"),
+        ("numpy.cos(alpha1)", "alpha1.__class__"),
+        ("numpy.cos(alpha1)", "(lambda: 1)()"),
+        ("numpy.cos(alpha1)", "[x for x in ()]"),
+        ("numpy.cos(alpha1)", "numpy.cos(alpha1, out=alpha2)"),
+        ("numpy.cos(alpha1)", "p['L']"),
+        ("numpy.cos(alpha1)", "undefined_name"),
+        ("**2", "**(10**100)"),
+        ("**2", "**alpha1"),
+        ("t0 = ", "numpy = "),
+        ("t0 = numpy", "t0: float = numpy"),
+        ("def base(alpha1, alpha2, p):", "def base(alpha1, alpha2, p=print):"),
+        ("def base(", "@print\ndef base("),
+        ("def base(", "def __init__("),
+        ("N_BASE = 1", "N_BASE = print"),
+        ("N_BASE = 1", "import sys"),
+        ("    return", "    while True: pass\n    return"),
+    ],
+)
+def test_codecheck_refuses_anything_else(edit):
+    old, new = edit
+    assert old in GOOD
+    with pytest.raises(codecheck.UnsafeSource):
+        codecheck.load(GOOD.replace(old, new, 1), "bad")
+
+
+def test_codecheck_survives_deep_nesting():
+    deep = GOOD.replace("numpy.cos(alpha1)", "(" * 50_000 + "alpha1" + ")" * 50_000)
+    with pytest.raises(codecheck.UnsafeSource):
+        codecheck.load(deep, "deep")
+
+
+def test_generated_code_runs_without_builtins():
+    src = textwrap.dedent(GOOD)
+    ns = codecheck.load(src, "builtins")
+    assert set(ns["__builtins__"]) == {"__import__"}
