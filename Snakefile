@@ -1,6 +1,8 @@
 # swimgeom: derivation → generated C → FMU → optimized coordinates → fields → Purcell sweep
 #           → figures → numbers → paper PDF → manifest
-from snakemake.utils import min_version, validate
+from snakemake.utils import min_version
+
+from swimgeom.workflow.config import ConfigError, check
 
 min_version("9.0")
 
@@ -8,10 +10,15 @@ min_version("9.0")
 configfile: "config/config.yaml"
 
 
-validate(config, "config/schema.yaml")
+# the whole configuration, before any job: one line naming the key, value and allowed range
+try:
+    check(config, Path("config/schema.yaml"), [Path(f) for f in workflow.configfiles])
+except ConfigError as exc:
+    raise WorkflowError(str(exc)) from None
 
 
 include: "workflow/common.smk"
+include: "workflow/preflight.smk"
 include: "derivation/rules.smk"
 include: "model/rules.smk"
 include: "fmu/rules.smk"

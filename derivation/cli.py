@@ -32,6 +32,8 @@ def parse_params(items: list[str]) -> dict[str, str]:
         name, sep, value = item.partition("=")
         if not sep or not name:
             raise ParameterError(f"--param {item!r} must be NAME=VALUE")
+        if name.strip() in out:
+            raise ParameterError(f"--param {name.strip()} is given twice")
         out[name.strip()] = value.strip()
     return out
 
@@ -72,19 +74,24 @@ def inspect(args: argparse.Namespace) -> int:
 
 
 def codegen(args: argparse.Namespace) -> int:
+    from swimgeom.files.write import check_writable, write_atomic
+
     from .codegen import c_prefix, generate_c
     from .numeric import evaluator_source
     from .swimmer import derive
 
     out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
-    for regime in args.regime or REGIMES:
+    regimes = args.regime or REGIMES
+    for regime in regimes:  # every target checked before any work
+        for ext in ("h", "c", "py"):
+            check_writable(out / f"swimgeom_{regime}.{ext}")
+    for regime in regimes:
         d = derive(regime)
         header, source = generate_c(d)
         prefix = c_prefix(d)
-        (out / f"{prefix}.h").write_text(header)
-        (out / f"{prefix}.c").write_text(source)
-        (out / f"{prefix}.py").write_text(evaluator_source(regime, d.variant))
+        write_atomic(out / f"{prefix}.h", header)
+        write_atomic(out / f"{prefix}.c", source)
+        write_atomic(out / f"{prefix}.py", evaluator_source(regime, d.variant))
         print(f"wrote {out / prefix}.h, .c and .py (numpy)")
     return 0
 

@@ -114,6 +114,23 @@ DETERMINES = {
 }
 
 
+#: the integrators' relative tolerance range (Python model and FMU alike): below 1e-13 the
+#: error estimate of a double-precision step is rounding noise, at 1e-2 it is no estimate
+TOLERANCE_RANGE = (1e-13, 1e-2)
+
+
+def check_tolerance(value: Any, what: str = "tolerance") -> float:
+    """A relative integration tolerance in :data:`TOLERANCE_RANGE` (ParameterError if not)."""
+    lo, hi = TOLERANCE_RANGE
+    try:
+        tol = float(value)
+    except (TypeError, ValueError):
+        raise ParameterError(f"{what} {value!r} is not a number") from None
+    if not lo <= tol < hi:
+        raise ParameterError(f"{what} {value!r} must be in [{lo:g}, {hi:g})")
+    return tol
+
+
 def check_regime(regime: str) -> str:
     if regime not in REGIMES:
         raise ParameterError(f"unknown regime {regime!r}: expected one of {', '.join(REGIMES)}")

@@ -3,6 +3,7 @@
 Figures only read files under ``results/``; they never recompute physics.
 """
 
+import io
 import json
 import sys
 from pathlib import Path
@@ -14,6 +15,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from swimgeom.derivation.parameters import canonical  # noqa: E402
+from swimgeom.files.write import write_atomic  # noqa: E402
 
 ROWS = ("x", "y", "θ")
 FIELD = {k: rf"$\vec{{A}}^{{{s}}}$" for k, s in zip(ROWS, ("x", "y", r"\theta"), strict=True)}
@@ -60,17 +62,16 @@ def load_json(path):
 
 
 def save(fig, outputs) -> None:
-    """Write PNG and PDF with fixed metadata so reruns give identical bytes."""
+    """Write PNG and PDF atomically, with fixed metadata so reruns give identical bytes."""
     for out in outputs:
         out = Path(out)
-        out.parent.mkdir(parents=True, exist_ok=True)
+        buffer = io.BytesIO()
         if out.suffix == ".pdf":
-            fig.savefig(
-                out,
-                metadata={"CreationDate": None, "ModDate": None, "Producer": None, "Creator": None},
-            )
+            fixed = {"CreationDate": None, "ModDate": None, "Producer": None, "Creator": None}
+            fig.savefig(buffer, format="pdf", metadata=fixed)
         else:
-            fig.savefig(out, metadata={"Software": None})
+            fig.savefig(buffer, format=out.suffix[1:], metadata={"Software": None})
+        write_atomic(out, buffer.getvalue())
     plt.close(fig)
 
 

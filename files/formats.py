@@ -79,6 +79,8 @@ def _json(blob: bytes) -> None:
 
 
 def _csv(blob: bytes) -> None:
+    if not blob.endswith(b"\n"):
+        raise ValueError("the last row is cut off")
     rows = list(csv.reader(io.StringIO(blob.decode())))
     if not rows or not rows[0]:
         raise ValueError("no header")

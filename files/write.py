@@ -10,6 +10,8 @@ file written is recorded in its folder's provenance (:mod:`.provenance`) unless
 ``record=False``.
 """
 
+import json
+import math
 import os
 import stat
 import tempfile
@@ -81,3 +83,30 @@ def _umask() -> int:
     mask = os.umask(0)
     os.umask(mask)
     return mask
+
+
+def json_text(obj, indent: int | None = 2, sort_keys: bool = True) -> str:
+    """Strict JSON (newline-terminated): a NaN or infinity raises ValueError naming where it is,
+    instead of writing the non-JSON tokens NaN/Infinity."""
+
+    def find(o, where: str) -> str | None:
+        if isinstance(o, float) and not math.isfinite(o):
+            return f"{where or 'the value'} is {o}"
+        if isinstance(o, dict):
+            items = o.items()
+        else:
+            items = enumerate(o) if isinstance(o, list | tuple) else ()
+        for k, v in items:
+            if (found := find(v, f"{where}[{k!r}]")) is not None:
+                return found
+        return None
+
+    try:
+        return json.dumps(obj, indent=indent, sort_keys=sort_keys, allow_nan=False) + "\n"
+    except ValueError:
+        raise ValueError(f"not writing non-JSON numbers: {find(obj, '')}") from None
+
+
+def write_json(path: Path, obj, indent: int | None = 2, sort_keys: bool = True) -> Path:
+    """:func:`write_atomic` of :func:`json_text`."""
+    return write_atomic(path, json_text(obj, indent, sort_keys))

@@ -10,6 +10,7 @@ paths, fixed DLL image base).
 """
 
 import hashlib
+import io
 import os
 import shutil
 import subprocess
@@ -23,6 +24,7 @@ from pathlib import Path
 import fmpy
 
 from swimgeom.derivation.parameters import STRUCTURAL, canonical
+from swimgeom.files.write import check_writable, write_atomic
 from swimgeom.model.analysis import read_coordinates
 from swimgeom.model.coordinates import OptimizedCoordinates
 
@@ -145,9 +147,8 @@ def _read_tables(coordinates: list[Path]) -> list[tuple[dict, OptimizedCoordinat
 
 
 def _zip(folder: Path, target: Path) -> None:
-    target.parent.mkdir(parents=True, exist_ok=True)
-    tmp = target.with_suffix(".tmp")
-    with zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as z:
+    buffer = io.BytesIO()
+    with zipfile.ZipFile(buffer, "w", zipfile.ZIP_DEFLATED) as z:
         for path in sorted(p for p in folder.rglob("*") if p.is_file()):
             info = zipfile.ZipInfo(
                 path.relative_to(folder).as_posix(), date_time=(2020, 1, 1, 0, 0, 0)
@@ -155,11 +156,13 @@ def _zip(folder: Path, target: Path) -> None:
             info.compress_type = zipfile.ZIP_DEFLATED
             info.external_attr = 0o644 << 16
             z.writestr(info, path.read_bytes())
-    tmp.replace(target)
+    write_atomic(target, buffer.getvalue())
 
 
 def build(codegen: Path, coordinates: list[Path], out: Path) -> list[Path]:
     """Both FMUs under ``out`` (see the module docstring); returns their paths."""
+    for name in FMUS.values():
+        check_writable(out / name)
     read = _read_tables(coordinates)
     starts = {"drag_ratio": read[0][0]["drag_ratio"], "aspect_ratio": read[1][0]["aspect_ratio"]}
     generated = {name: (codegen / name).read_text() for name in GENERATED}

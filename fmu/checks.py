@@ -6,7 +6,6 @@ compared with the Python model's exact displacement (co-simulation, and model ex
 FMU provides it).
 """
 
-import json
 import subprocess
 import sys
 from pathlib import Path
@@ -15,6 +14,8 @@ import fmpy
 from fmpy.validation import validate_fmu
 
 from swimgeom.derivation.numeric import numeric_swimmer
+from swimgeom.files import formats
+from swimgeom.files.write import check_writable, write_json
 from swimgeom.model import gait, strokes
 
 REGIMES = {1: "low_re", 2: "high_re"}
@@ -69,6 +70,16 @@ def start_parameters(md) -> dict[int, dict[str, float]]:
 
 
 def run_checks(fmus: list[Path], out: Path, amplitude: float = 1.0) -> dict:
+    """Validate each FMU and run a Purcell cycle against the Python model; a one-line summary
+    per FMU on stdout, the details in ``out`` (JSON)."""
+    check_writable(out)
+    for fmu in fmus:  # a file that is no FMU at all: one message before any work
+        try:
+            why = formats.problem(fmu, Path(fmu).read_bytes())
+        except OSError as exc:
+            why = exc.strerror
+        if why is not None:
+            raise ValueError(f"{fmu}: {why}")
     report = {}
     failures = []
     references = {}  # the Python cycle once per regime and parameters (both FMUs share them)
@@ -92,11 +103,18 @@ def run_checks(fmus: list[Path], out: Path, amplitude: float = 1.0) -> dict:
                 if err > tol:
                     failures.append(f"{fmu.name} {key}: Purcell displacement differs by {err:.3g}")
         report[fmu.name] = {"validate_fmu": problems, "fmutool_check": ok, "purcell": sims}
+        worst = max(v["max_abs_difference"] for v in sims.values())
+        verdict = "ok" if ok and not problems and worst <= 1e-7 else "FAILED"
+        print(
+            f"{fmu}: {verdict} — validate_fmu {len(problems)} problems, fmutool "
+            f"{'ok' if ok else 'failed'}, Purcell cycle within {worst:.2g} of Python "
+            f"({', '.join(sims)})"
+        )
         if problems:
             failures.append(f"{fmu.name}: fmpy.validate_fmu: {problems}")
         if not ok:
             failures.append(f"{fmu.name}: fmutool -check failed")
-    out.write_text(json.dumps(report, indent=2, sort_keys=True) + "\n")
+    write_json(out, report)
     if failures:
         raise RuntimeError("; ".join(failures))
     return report

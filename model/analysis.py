@@ -14,12 +14,14 @@ import io
 import json
 import sys
 import time
+import zipfile
 from pathlib import Path
 
 import numpy as np
 
 from swimgeom.derivation.numeric import numeric_swimmer
 from swimgeom.derivation.parameters import canonical, resolve
+from swimgeom.files.write import json_text, write_atomic, write_json
 
 from . import estimates, gait, se2, strokes
 from .coordinates import OptimizedCoordinates, optimize
@@ -46,19 +48,10 @@ def swimmer_length(regime: str, params: dict) -> float:
 
 
 def _save_npz(path: Path, **arrays) -> None:
-    """Write atomically, so a killed run never leaves a truncated results file."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".tmp.npz")
-    np.savez_compressed(tmp, **arrays)
-    tmp.replace(path)
-
-
-def _save_text(path: Path, text: str) -> None:
-    """Write atomically (see :func:`_save_npz`)."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(text)
-    tmp.replace(path)
+    """Write atomically (:func:`swimgeom.files.write.write_atomic`), never with pickles."""
+    buffer = io.BytesIO()
+    np.savez_compressed(buffer, **arrays)
+    write_atomic(path, buffer.getvalue())
 
 
 def run_optimize(regime: str, params: dict, grid: Grid, out: Path) -> OptimizedCoordinates:
@@ -99,14 +92,38 @@ def run_optimize(regime: str, params: dict, grid: Grid, out: Path) -> OptimizedC
     return oc
 
 
+COORDINATE_KEYS = ("alpha", "beta_x", "beta_y", "beta_theta", "regime", "parameters")
+
+
+def read_npz(path: Path, keys: tuple[str, ...], what: str) -> dict[str, np.ndarray]:
+    """The named arrays of a results .npz, or ValueError naming the file and what is wrong."""
+    try:
+        with np.load(path, allow_pickle=False) as f:
+            missing = [k for k in keys if k not in f.files]
+            if missing:
+                raise ValueError(f"it has no {', '.join(missing)}")
+            return {k: f[k] for k in keys}
+    except FileNotFoundError:
+        raise ValueError(f"{path}: no such file (expected {what})") from None
+    except (OSError, ValueError, EOFError, zipfile.BadZipFile) as exc:
+        reason = str(exc) if "it has no" in str(exc) else "truncated or not an .npz archive"
+        raise ValueError(f"{path} is not {what}: {reason}") from None
+
+
 def read_coordinates(path: Path) -> tuple[str, dict, OptimizedCoordinates]:
     """Optimized coordinates with the regime and resolved parameters they were made for."""
-    with np.load(path) as f:
+    f = read_npz(path, COORDINATE_KEYS, "an optimized-coordinates file (swimgeom optimize)")
+    try:
         regime = str(f["regime"])
         params = canonical(regime, **json.loads(str(f["parameters"])))
         axis = f["alpha"]
         grid = Grid(len(axis), float(axis[-1]))
-        return regime, params, OptimizedCoordinates(grid, f["beta_x"], f["beta_y"], f["beta_theta"])
+        n = (len(axis), len(axis))
+        if any(f[k].shape != n for k in ("beta_x", "beta_y", "beta_theta")):
+            raise ValueError(f"β arrays are not {n[0]}×{n[1]}")
+    except (ValueError, TypeError) as exc:
+        raise ValueError(f"{path} is not a valid optimized-coordinates file: {exc}") from None
+    return regime, params, OptimizedCoordinates(grid, f["beta_x"], f["beta_y"], f["beta_theta"])
 
 
 def load_coordinates(path: Path, regime: str, params: dict) -> OptimizedCoordinates:
@@ -183,7 +200,7 @@ def run_shapes(regime: str, params: dict, coords: OptimizedCoordinates, shapes, 
             }
         )
     record = {"regime": regime, "parameters": params, "half_length": half, "shapes": items}
-    _save_text(out, json.dumps(record, indent=1) + "\n")
+    write_json(out, record, indent=1, sort_keys=False)
     progress(f"{regime}: wrote {out} ({len(items)} shapes)")
 
 
@@ -261,9 +278,10 @@ def run_sweep(
     w.writeheader()
     for r in rows:
         w.writerow({k: repr(float(v)) for k, v in r.items()})
-    _save_text(out, table.getvalue())
     summary = {"regime": regime, "parameters": params, "tolerance": tol, **summarize(rows)}
-    _save_text(summary_out, json.dumps(summary, indent=2, sort_keys=True) + "\n")
+    summary_text = json_text(summary)
+    write_atomic(out, table.getvalue())
+    write_atomic(summary_out, summary_text)
     progress(
         f"{regime}: sweep of {len(rows)} amplitudes in {time.perf_counter() - t0:.2f} s → {out}"
     )
@@ -325,6 +343,6 @@ def run_optimal_strokes(
         )
     result["objectives"] = objectives
     result["comparison"] = optimal.best_circle_and_square(numeric, coords, tol, w)
-    _save_text(out, json.dumps(result, indent=1) + "\n")
+    write_json(out, result, indent=1, sort_keys=False)
     progress(f"{regime}: wrote {out}")
     return result

@@ -1,70 +1,94 @@
 """`swimgeom optimize | fields | sweep`: the model stage's steps (the workflow calls these)."""
 
 import argparse
+import os
 from pathlib import Path
 
 import numpy as np
 
 from swimgeom.derivation.cli import parse_params
-from swimgeom.derivation.parameters import REGIMES, ParameterError, check_regime, resolve
+from swimgeom.derivation.parameters import (
+    PARAMETERS,
+    REGIMES,
+    ParameterError,
+    canonical,
+    check_regime,
+    check_tolerance,
+)
+from swimgeom.files.write import check_writable
 
 from . import analysis
 from .fields import Grid
+from .options import amplitudes, shape_pair
+
+#: peak memory of the coordinate optimization per grid node (measured: 14–15 kB at 201²–401²)
+OPTIMIZE_BYTES_PER_NODE = 16_000
 
 
-def _params(args) -> dict:
-    """User parameters, validated now so a bad value fails before any work."""
+def _params(args, *outputs: str) -> dict:
+    """Every parameter of the regime (defaults filled in, so files made here and by the
+    workflow record the same), validated now, with the outputs checked writable: a bad value
+    or path fails before any work."""
     check_regime(args.regime)
-    params = parse_params(args.param)
-    resolve(args.regime, **params)
+    params = canonical(args.regime, **parse_params(args.param))
+    for out in outputs:
+        check_writable(Path(out))
     return params
 
 
-def amplitudes(text: str) -> np.ndarray:
-    """'START:STOP:STEP' (inclusive) or a comma-separated list, radians ≥ 0."""
+def _available_memory() -> int:
     try:
-        if ":" in text:
-            start, stop, step = (float(v) for v in text.split(":"))
-            if not step > 0 or stop < start:
-                raise ValueError
-            values = start + step * np.arange(int(round((stop - start) / step)) + 1)
-        else:
-            values = np.array([float(v) for v in text.split(",")])
-    except ValueError:
+        with open("/proc/meminfo") as f:
+            info = dict(line.split(":", 1) for line in f)
+        return int(info["MemAvailable"].split()[0]) * 1024
+    except (OSError, KeyError, ValueError):
+        return os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES")
+
+
+def _optimization_grid(points: int, half_width: float) -> Grid:
+    """The optimization grid, refused up front if it is too small for the bicubic β or would
+    not fit in memory."""
+    if points < 4:
         raise ParameterError(
-            f"amplitudes {text!r} must be START:STOP:STEP (step > 0) or a list a1,a2,…"
-        ) from None
-    if not np.all(np.isfinite(values)) or np.any(values < 0):
-        raise ParameterError(f"amplitudes {text!r} must be finite and ≥ 0")
-    return values
+            f"--points {points}: optimized coordinates need at least 4 nodes per axis "
+            "(their β is a bicubic spline)"
+        )
+    need, have = OPTIMIZE_BYTES_PER_NODE * points**2, _available_memory()
+    if need > have:
+        fits = int((have / OPTIMIZE_BYTES_PER_NODE) ** 0.5)
+        raise ParameterError(
+            f"--points {points}: the optimization needs about {need / 2**30:.3g} GiB "
+            f"(≈{OPTIMIZE_BYTES_PER_NODE // 1000} kB per node), {have / 2**30:.3g} GiB are "
+            f"available: use at most {fits} points"
+        )
+    return Grid(points, half_width)
 
 
-def _params_and_coordinates(args):
+def _params_and_coordinates(args, *outputs: str):
     """Validated parameters and the optimized coordinates made for them (--coordinates)."""
-    params = _params(args)
+    params = _params(args, *outputs)
     return params, analysis.load_coordinates(Path(args.coordinates), args.regime, params)
 
 
 def optimize_cmd(args) -> int:
-    grid = Grid(args.points, args.half_width)
-    analysis.run_optimize(args.regime, _params(args), grid, Path(args.out))
+    params = _params(args, args.out)
+    grid = _optimization_grid(args.points, args.half_width)
+    analysis.run_optimize(args.regime, params, grid, Path(args.out))
     return 0
 
 
 def fields_cmd(args) -> int:
-    params, coords = _params_and_coordinates(args)
+    params, coords = _params_and_coordinates(args, args.out)
+    Grid(args.points, coords.grid.half_width)  # validated before any work
     analysis.run_fields(args.regime, params, coords, args.points, Path(args.out))
     return 0
 
 
 def sweep_cmd(args) -> int:
-    amps = amplitudes(args.amplitudes)
-    params, coords = _params_and_coordinates(args)
-    if amps.max() > coords.grid.half_width:
-        raise ParameterError(
-            f"Purcell amplitude {amps.max():g} lies outside the optimized-coordinate grid "
-            f"±{coords.grid.half_width:g} rad"
-        )
+    amplitudes(args.amplitudes)
+    check_tolerance(args.tolerance, "--tolerance")
+    params, coords = _params_and_coordinates(args, args.out, args.summary)
+    amps = amplitudes(args.amplitudes, coords.grid.half_width)
     analysis.run_sweep(
         args.regime, params, coords, amps, args.tolerance, Path(args.out), Path(args.summary)
     )
@@ -72,20 +96,15 @@ def sweep_cmd(args) -> int:
 
 
 def shapes_cmd(args) -> int:
-    params, coords = _params_and_coordinates(args)
-    pairs = []
-    for item in args.shape:
-        try:
-            a1, a2 = (float(v) for v in item.split(","))
-        except ValueError:
-            raise ParameterError(f"--shape {item!r} must be ALPHA1,ALPHA2 in radians") from None
-        pairs.append((a1, a2))
+    params, coords = _params_and_coordinates(args, args.out)
+    pairs = [shape_pair(item, coords.grid.half_width) for item in args.shape]
     analysis.run_shapes(args.regime, params, coords, pairs, Path(args.out))
     return 0
 
 
 def strokes_cmd(args) -> int:
-    params, coords = _params_and_coordinates(args)
+    check_tolerance(args.tolerance, "--tolerance")
+    params, coords = _params_and_coordinates(args, args.out)
     analysis.run_optimal_strokes(
         args.regime, params, coords, args.order, args.joint_limit, args.tolerance, Path(args.out)
     )
@@ -94,9 +113,20 @@ def strokes_cmd(args) -> int:
 
 def _common(p: argparse.ArgumentParser, coordinates: bool = True) -> None:
     p.add_argument("regime", choices=REGIMES)
-    p.add_argument("--param", action="append", default=[], metavar="NAME=VALUE")
+    p.add_argument(
+        "--param",
+        action="append",
+        default=[],
+        metavar="NAME=VALUE",
+        help="a model parameter (repeat for more); "
+        + "; ".join(f"{r}: {', '.join(PARAMETERS[r])}" for r in REGIMES),
+    )
     if coordinates:
-        p.add_argument("--coordinates", required=True, help="optimized_coordinates.npz")
+        p.add_argument(
+            "--coordinates",
+            required=True,
+            help="optimized_coordinates.npz made by `swimgeom optimize` for the same parameters",
+        )
 
 
 def add_commands(sub: argparse._SubParsersAction) -> None:
@@ -104,19 +134,19 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     _common(p, coordinates=False)
     p.add_argument("--points", type=int, default=31, help="grid nodes per axis (default 31)")
     p.add_argument("--half-width", type=float, default=np.pi, help="grid range ±W rad (default π)")
-    p.add_argument("--out", required=True)
+    p.add_argument("--out", required=True, help="optimized_coordinates .npz to write")
     p.set_defaults(func=optimize_cmd)
 
     f = sub.add_parser("fields", help="connection fields and height functions, both coordinates")
     _common(f)
     f.add_argument("--points", type=int, default=61, help="evaluation grid nodes per axis")
-    f.add_argument("--out", required=True)
+    f.add_argument("--out", required=True, help="fields .npz to write")
     f.set_defaults(func=fields_cmd)
 
     h = sub.add_parser("shapes", help="swimmer link positions at shapes, both frames (figures)")
     _common(h)
     h.add_argument("--shape", action="append", required=True, metavar="ALPHA1,ALPHA2")
-    h.add_argument("--out", required=True)
+    h.add_argument("--out", required=True, help="JSON file of link positions")
     h.set_defaults(func=shapes_cmd)
 
     o = sub.add_parser("strokes", help="optimal strokes (efficiency, max displacement, ellipse)")
@@ -125,14 +155,28 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     o.add_argument(
         "--joint-limit", type=float, default=1.5, help="|α_i| bound for max displacement"
     )
-    o.add_argument("--tolerance", type=float, default=1e-10)
-    o.add_argument("--out", required=True)
+    o.add_argument(
+        "--tolerance",
+        type=float,
+        default=1e-10,
+        help="relative tolerance of the exact re-integration of each stroke (default 1e-10)",
+    )
+    o.add_argument("--out", required=True, help="JSON file of the strokes found")
     o.set_defaults(func=strokes_cmd)
 
     s = sub.add_parser("sweep", help="Purcell amplitude sweep (paper §6.1)")
     _common(s)
-    s.add_argument("--amplitudes", default="0:2.25:0.125")
-    s.add_argument("--tolerance", type=float, default=1e-10)
-    s.add_argument("--out", required=True)
-    s.add_argument("--summary", required=True)
+    s.add_argument(
+        "--amplitudes",
+        default="0:2.25:0.125",
+        help="START:STOP:STEP (inclusive) or a list a1,a2,… in radians (default 0:2.25:0.125)",
+    )
+    s.add_argument(
+        "--tolerance",
+        type=float,
+        default=1e-10,
+        help="relative tolerance of the gait integration, in body lengths (default 1e-10)",
+    )
+    s.add_argument("--out", required=True, help="CSV table, one row per amplitude")
+    s.add_argument("--summary", required=True, help="JSON summary (peak, reversal, BVI errors)")
     s.set_defaults(func=sweep_cmd)

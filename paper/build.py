@@ -5,14 +5,15 @@ from pathlib import Path
 
 import typst
 
+from swimgeom.files.write import write_atomic
+
 sys.stderr = open(snakemake.log[0], "w")  # noqa: SIM115
 out = Path(snakemake.output.pdf)
-out.parent.mkdir(parents=True, exist_ok=True)
 pdf = typst.compile(
     snakemake.input.source,
     root=".",
     ignore_system_fonts=True,
     timestamp=0,
 )
-out.write_bytes(pdf)
+write_atomic(out, pdf)
 print(f"wrote {out} ({len(pdf)} bytes)", file=sys.stderr)

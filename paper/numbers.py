@@ -6,6 +6,7 @@ from pathlib import Path
 import numpy as np
 
 from swimgeom.derivation.parameters import canonical
+from swimgeom.files.write import write_json
 
 inp = snakemake.input
 out = {"cases": {}}
@@ -40,4 +41,4 @@ for path in inp.strokes:
         },
         **data["comparison"],
     }
-Path(snakemake.output[0]).write_text(json.dumps(out, indent=2, sort_keys=True) + "\n")
+write_json(Path(snakemake.output[0]), out)

@@ -116,7 +116,7 @@ def test_codegen_is_deterministic(tmp_path, derivation_cache):
             env=env,
             capture_output=True,
         )
-        outs.append({p.name: p.read_bytes() for p in out.iterdir()})
+        outs.append({p.name: p.read_bytes() for p in out.iterdir() if p.is_file()})
     assert outs[0] == outs[1] and sorted(outs[0]) == [
         "swimgeom_low_re.c",
         "swimgeom_low_re.h",

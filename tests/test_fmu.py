@@ -527,3 +527,165 @@ def test_fmi3_rejects_misuse(built):
         s.setFloat64([vr["alpha1_dot"]], [float("nan")])
     assert s.getFloat64([vr["x"]]) == [0.0]
     s.freeInstance()
+
+
+def _initialized_slave(built, version: str, start_time: float = 0.0, **values):
+    """An fmpy co-simulation instance of our FMU, initialized with integer/real ``values``."""
+    from fmpy.fmi2 import FMU2Slave
+    from fmpy.fmi3 import FMU3Slave
+
+    md, s = fmpy_instance(built[version], FMU2Slave if version == "fmi2" else FMU3Slave, "s")
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    ints = {k: v for k, v in values.items() if isinstance(v, int)}
+    reals = {k: v for k, v in values.items() if not isinstance(v, int)}
+    set_int = s.setInteger if version == "fmi2" else s.setInt32
+    set_real = s.setReal if version == "fmi2" else s.setFloat64
+    if version == "fmi2":
+        s.setupExperiment(startTime=start_time)
+    if ints:
+        set_int([vr[k] for k in ints], list(ints.values()))
+    if reals:
+        set_real([vr[k] for k in reals], list(reals.values()))
+    if version == "fmi2":
+        s.enterInitializationMode()
+    else:
+        s.enterInitializationMode(startTime=start_time)
+    return md, vr, s
+
+
+@pytest.mark.parametrize("version", ["fmi2", "fmi3"])
+@pytest.mark.parametrize("period,start", [(1e-300, 0.3), (1e-9, 0.0)])
+def test_tiny_gait_period_is_refused_not_spun(built, version, period, start, capfd):
+    """doStep(0.3, 0.1) with gait_period 1e-300 ran for more than 90 s; 1e-9 at t = 0 meant
+    4e8 corner pieces. Both are refused at once with a message naming gait_period."""
+    import time
+
+    from fmpy.fmi1 import FMICallException
+
+    _, _, s = _initialized_slave(built, version, start, gait=1, gait_period=period)
+    t0 = time.perf_counter()
+    with pytest.raises(FMICallException):
+        s.exitInitializationMode()
+        s.doStep(currentCommunicationPoint=start, communicationStepSize=0.1)
+    assert time.perf_counter() - t0 < 5.0
+    assert f"gait_period = {period:g} is too short" in capfd.readouterr().out
+    s.freeInstance()
+
+
+def test_tiny_gait_period_in_model_exchange_is_refused(built, capfd):
+    from fmpy.fmi1 import FMICallException
+    from fmpy.fmi2 import FMU2Model
+
+    md, m = fmpy_instance(built["fmi2"], FMU2Model, "m")
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    m.setupExperiment(startTime=0.3)
+    m.setInteger([vr["gait"]], [1])
+    m.setReal([vr["gait_period"]], [1e-300])
+    m.enterInitializationMode()
+    with pytest.raises(FMICallException):
+        m.exitInitializationMode()
+    assert "gait_period = 1e-300 is too short to resolve at time 0.3" in capfd.readouterr().out
+    m.freeInstance()
+
+
+@pytest.mark.parametrize("version", ["fmi2", "fmi3"])
+def test_tolerance_rule_is_the_python_one(built, version, capfd):
+    """tolerance 1e-300 was accepted by the FMU (its error estimate rounds to zero)."""
+    from fmpy.fmi1 import FMICallException
+
+    from swimgeom.derivation.parameters import TOLERANCE_RANGE
+
+    lowest = TOLERANCE_RANGE[0]
+    for tol, ok in ((1e-300, False), (lowest * 0.99, False), (lowest, True)):
+        _, _, s = _initialized_slave(built, version, tolerance=tol)
+        if ok:
+            s.exitInitializationMode()
+        else:
+            with pytest.raises(FMICallException):
+                s.exitInitializationMode()
+            assert "tolerance" in capfd.readouterr().out
+        s.freeInstance()
+
+
+def _field_offset(blob_a: bytes, blob_b: bytes, size: int = 4) -> int:
+    """Offset of the one aligned ``size``-byte field in which two snapshots differ."""
+    diff = [i for i, (a, b) in enumerate(zip(blob_a, blob_b, strict=True)) if a != b]
+    assert diff and diff[-1] - diff[0] < size, "the snapshots differ in more than one field"
+    return diff[0] - diff[0] % size
+
+
+@pytest.mark.parametrize("version", ["fmi2", "fmi3"])
+def test_deserialized_states_are_validated(built, version, capfd):
+    """With the magic intact, a forged regime, gait, length, tolerance, period or state mask
+    used to be accepted; each field is now checked as initialization checks parameters.
+    Offsets come from diffing two snapshots, so the test knows no struct layout."""
+    import struct
+
+    from fmpy.fmi1 import FMICallException
+    from fmpy.fmi2 import FMU2Slave
+    from fmpy.fmi3 import FMU3Slave
+
+    cls = FMU2Slave if version == "fmi2" else FMU3Slave
+    md, s = fmpy_instance(built[version], cls, "s")
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    set_int = s.setInteger if version == "fmi2" else s.setInt32
+    set_real = s.setReal if version == "fmi2" else s.setFloat64
+
+    def snapshot() -> bytes:
+        state = s.getFMUState() if version == "fmi3" else s.getFMUstate()
+        serialize = s.serializeFMUState if version == "fmi3" else s.serializeFMUstate
+        blob = bytes(serialize(state))
+        (s.freeFMUState if version == "fmi3" else s.freeFMUstate)(state)
+        return blob
+
+    base = snapshot()  # Instantiated, defaults
+    offsets = {}
+    set_int([vr["regime"]], [2])
+    offsets["regime"] = ("i", _field_offset(base, snapshot()))
+    set_int([vr["regime"], vr["gait"]], [1, 2])
+    offsets["gait"] = ("i", _field_offset(base, snapshot()))
+    set_int([vr["gait"]], [1])
+    for name in ("length", "tolerance", "gait_period"):
+        before = snapshot()
+        set_real([vr[name]], [0.5])
+        offsets[name] = ("d", _field_offset(before, snapshot(), 8))
+    set_real([vr[n] for n in ("length", "tolerance", "gait_period")], [1.0, 1e-10, 1.0])
+    before = snapshot()
+    if version == "fmi2":
+        s.setupExperiment(startTime=0.0)
+        s.enterInitializationMode()
+    else:
+        s.enterInitializationMode(startTime=0.0)
+    offsets["state"] = ("i", _field_offset(before, snapshot()))  # only the mode changed
+    s.exitInitializationMode()
+    good = snapshot()
+    restore = s.deserializeFMUState if version == "fmi3" else s.deSerializeFMUstate
+    set_state = s.setFMUState if version == "fmi3" else s.setFMUstate
+    set_state(restore(good))  # the genuine snapshot is accepted
+    forged = {
+        "regime": (99, "regime = 99: must be 1 (low Re) or 2 (high Re)"),
+        "gait": (7, "gait = 7: must be 0 (external), 1 (Purcell) or 2 (ellipse)"),
+        "length": (-1.0, "length = -1: must be > 0"),
+        "tolerance": (-1.0, "tolerance = -1: must be in [1e-13, 0.01)"),
+        "state": (0x7FFFFFFF, "invalid instance state field 0x7FFFFFFF"),
+    }
+    for name, (value, message) in forged.items():
+        kind, at = offsets[name]
+        fmt = "<i" if kind == "i" else "<d"
+        blob = bytearray(good)
+        blob[at : at + struct.calcsize(fmt)] = struct.pack(fmt, value)
+        capfd.readouterr()
+        with pytest.raises(FMICallException):
+            restore(bytes(blob))
+        assert message in capfd.readouterr().out, name
+        s.reset()
+    # a period that is legal but too short for the step: accepted, and doStep refuses at once
+    _, at = offsets["gait_period"]
+    blob = bytearray(good)
+    blob[at : at + 8] = struct.pack("<d", 1e-9)
+    s.reset()
+    set_state(restore(bytes(blob)))
+    with pytest.raises(FMICallException):
+        s.doStep(currentCommunicationPoint=0.0, communicationStepSize=0.1)
+    assert "gait_period = 1e-09 is too short for a step of 0.1" in capfd.readouterr().out
+    s.freeInstance()

@@ -15,7 +15,17 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-SOURCES = ["Snakefile", "config", "workflow", "derivation", "model", "figures", "fmu", "paper"]
+SOURCES = [
+    "Snakefile",
+    "config",
+    "workflow",
+    "derivation",
+    "files",
+    "model",
+    "figures",
+    "fmu",
+    "paper",
+]
 SNAKEMAKE = [sys.executable, "-m", "snakemake", "--cores", "2", "--configfile", "config/ci.yaml"]
 
 
@@ -111,6 +121,61 @@ def test_schema_rejects_bad_config_naming_the_key(clean_run, tmp_path):
     assert result.returncode != 0
     assert "added_mass" in result.stderr and "'potential_flow' is not one of" in result.stderr
     assert (repo / "results/MANIFEST.sha256").stat().st_mtime_ns == before
+
+
+def test_values_the_schema_cannot_see_stop_before_any_job(clean_run, tmp_path):
+    """NaN lengths, bad amplitude ranges, tiny tolerances: refused at start, results kept."""
+    repo, _ = clean_run
+    kept = repo / "results/low_re/optimized_coordinates.npz"
+    before = kept.read_bytes()
+    for text in (
+        "regimes:\n  low_re:\n    length: .nan\n",
+        "purcell:\n  amplitudes: '0:2.25:0'\n  tolerance: 1.0e-10\n",
+        "purcell:\n  amplitudes: '0:1:0.1'\n  tolerance: 1.0e-300\n",
+    ):
+        bad = tmp_path / "bad.yaml"
+        bad.write_text(text)
+        result = run(repo, "--configfile", "config/ci.yaml", str(bad), check=False)
+        assert result.returncode != 0
+        assert "config " in result.stderr and "Failed validating" not in result.stderr
+        assert kept.read_bytes() == before
+
+
+def test_changed_results_are_named_not_blessed(clean_run):
+    """A truncated file with its old mtime, or junk written over a figure, stops the run with
+    the file's name (nothing is certified); removing it makes the workflow remake it."""
+    repo, _ = clean_run
+    manifest = (repo / "results/MANIFEST.sha256").read_text()
+    npz = repo / "results/low_re/optimized_coordinates.npz"
+    st = npz.stat()
+    npz.write_bytes(npz.read_bytes()[:100])
+    os.utime(npz, ns=(st.st_atime_ns, st.st_mtime_ns))
+    (repo / "results/figures/fig6_purcell.pdf").write_text("partial\n")
+    result = run(repo, check=False)
+    assert result.returncode != 0
+    err = result.stderr
+    assert "results/low_re/optimized_coordinates.npz: changed since swimgeom wrote it" in err
+    assert "results/figures/fig6_purcell.pdf: changed since swimgeom wrote it" in err
+    npz.unlink()
+    (repo / "results/figures/fig6_purcell.pdf").unlink()
+    run(repo)
+    assert (repo / "results/MANIFEST.sha256").read_text() == manifest
+
+
+def test_manifest_certifies_only_what_swimgeom_wrote(clean_run):
+    repo, _ = clean_run
+    png = repo / "results/figures/fig3_theta_height.png"
+    (png.parent / ".provenance" / f"{png.name}.json").unlink()  # a valid PNG from elsewhere:
+    png.write_bytes((png.parent / "fig2_connection_fields.png").read_bytes())  # newer, so the
+    result = run(repo, check=False)  # manifest reruns
+    assert result.returncode != 0
+    assert (
+        "results/figures/fig3_theta_height.png: not written by swimgeom (no provenance record)"
+        in result.stderr
+    )
+    png.unlink()
+    run(repo)
+    assert "fig3_theta_height.png" in (repo / "results/MANIFEST.sha256").read_text()
 
 
 def test_killed_run_restarts_to_the_same_manifest(clean_run, tmp_path):

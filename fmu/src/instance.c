@@ -82,6 +82,9 @@ Instance *instance_begin(void *comp, int mask, const char *function)
 
 int instance_fail(Instance *c)
 {
+    if (c->state != Failed)
+        instance_message(c, STATUS_ERROR,
+                         "The instance is now in its error state: reset it, restore a saved FMU state, or free it");
     c->state = Failed;
     return -1;
 }
@@ -105,6 +108,7 @@ int instance_exit_initialization(Instance *c)
     const char *name;
     double value, table;
     if (swimmer_validate(&c->data, model_logger, c) != 0) return instance_fail(c);
+    if (swimmer_check_gait_work(&c->data, c->data.time, 0.0, model_logger, c) != 0) return instance_fail(c);
     if (!swimmer_frame_table_matches(&c->data, &name, &value, &table))
         instance_message(c, STATUS_WARNING,
                          "x_opt, y_opt, theta_opt are NaN: this FMU's optimized-frame table is for %s = %g, "
@@ -211,7 +215,7 @@ int instance_set_real(Instance *c, const unsigned vr[], size_t n, const double v
 #define X(name) \
     case vr_##name: \
         if (!isfinite(value[i])) { \
-            instance_message(c, STATUS_ERROR, "Input %s = %g is not finite; rejected, state kept", #name, value[i]); \
+            instance_message(c, STATUS_ERROR, "Input %s = %g is not finite; rejected (the model state is unchanged)", #name, value[i]); \
             return instance_fail(c); \
         } \
         d.name = value[i]; \
@@ -275,18 +279,53 @@ int instance_get_state(Instance *c, void **state)
     return 0;
 }
 
+/* Every field of a snapshot checked as initialization checks parameters (a deserialized one
+ * may come from anywhere): one state bit, the instance kind, finite time and states, and,
+ * once initialized, every parameter and the gait's resolvability. Logs the field; 0 or -1. */
+static int snapshot_check(Instance *c, const Snapshot *s, const char *function)
+{
+    const SwimmerData *d;
+    unsigned bits;
+    int i;
+    if (!s || s->magic != MAGIC) {
+        instance_message(c, STATUS_ERROR, "%s: not a ThreeLinkSwimmer state", function);
+        return -1;
+    }
+    d = &s->data;
+    bits = (unsigned)s->state;
+    if (!bits || (bits & (bits - 1)) || (bits & ~(unsigned)ANY_STATE)) {
+        instance_message(c, STATUS_ERROR, "%s: invalid instance state field 0x%X", function, bits);
+        return -1;
+    }
+    if (s->model_exchange != 0 && s->model_exchange != 1) {
+        instance_message(c, STATUS_ERROR, "%s: invalid model_exchange field %d", function, s->model_exchange);
+        return -1;
+    }
+    if (s->model_exchange != c->model_exchange) {
+        instance_message(c, STATUS_ERROR, "%s: the state is from a %s instance", function,
+                         s->model_exchange ? "model-exchange" : "co-simulation");
+        return -1;
+    }
+    if (!isfinite(d->time) || !(d->step_size >= 0) || !isfinite(d->step_size)) {
+        instance_message(c, STATUS_ERROR, "%s: invalid time %g or step size %g", function, d->time, d->step_size);
+        return -1;
+    }
+    for (i = 0; i < SWIMMER_STATES; ++i)
+        if (!isfinite(d->state[i])) {
+            instance_message(c, STATUS_ERROR, "%s: continuous state %d = %g is not finite", function, i, d->state[i]);
+            return -1;
+        }
+    if (bits & (INITIALIZED | Terminated)) { /* before that, ExitInitializationMode validates */
+        if (swimmer_validate(d, model_logger, c) != 0) return -1;
+        if (swimmer_check_gait_work(d, d->time, 0.0, model_logger, c) != 0) return -1;
+    }
+    return 0;
+}
+
 int instance_set_state(Instance *c, const void *state)
 {
     const Snapshot *s = (const Snapshot *)state;
-    if (!s || s->magic != MAGIC) {
-        instance_message(c, STATUS_ERROR, "SetFMUState: not a ThreeLinkSwimmer state");
-        return instance_fail(c);
-    }
-    if (s->model_exchange != c->model_exchange) {
-        instance_message(c, STATUS_ERROR, "SetFMUState: the state is from a %s instance",
-                         s->model_exchange ? "model-exchange" : "co-simulation");
-        return instance_fail(c);
-    }
+    if (snapshot_check(c, s, "SetFMUState") != 0) return instance_fail(c);
     c->state = s->state;
     c->data = s->data;
     return 0;
@@ -321,10 +360,7 @@ int instance_deserialize(Instance *c, const unsigned char bytes[], size_t size, 
         return instance_fail(c);
     }
     memcpy(&s, bytes, sizeof s);
-    if (s.magic != MAGIC || !(s.state & ANY_STATE)) {
-        instance_message(c, STATUS_ERROR, "DeserializeFMUState: not a ThreeLinkSwimmer state");
-        return instance_fail(c);
-    }
+    if (snapshot_check(c, &s, "DeserializeFMUState") != 0) return instance_fail(c);
     if (!*state) {
         *state = calloc(1, sizeof(Snapshot));
         if (!*state) return instance_fail(c);
@@ -363,7 +399,7 @@ int instance_set_states(Instance *c, const double x[], size_t n)
     if (state_count(c, "SetContinuousStates", x, n) != 0) return -1;
     for (i = 0; i < n; ++i)
         if (!isfinite(x[i])) {
-            instance_message(c, STATUS_ERROR, "SetContinuousStates: state %u = %g is not finite; rejected, state kept",
+            instance_message(c, STATUS_ERROR, "SetContinuousStates: state %u = %g is not finite; rejected (the model state is unchanged)",
                              (unsigned)i, x[i]);
             return instance_fail(c);
         }
@@ -399,6 +435,8 @@ int instance_get_nominals(Instance *c, double x[], size_t n)
 
 int instance_new_discrete_states(Instance *c, int *changed, int *next_defined, double *next)
 {
-    *changed = swimmer_event(&c->data, next_defined, next);
+    const int moved = swimmer_event(&c->data, next_defined, next, model_logger, c);
+    if (moved < 0) return instance_fail(c);
+    *changed = moved;
     return 0;
 }

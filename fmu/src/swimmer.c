@@ -50,8 +50,35 @@ int swimmer_validate(const SwimmerData *d, swimmer_logger log, void *env)
     if (!(d->aspect_ratio > 1)) return bad(log, env, "aspect_ratio", d->aspect_ratio, "must be > 1");
     if (!(d->fluid_density > 0)) return bad(log, env, "fluid_density", d->fluid_density, "must be > 0");
     if (!(d->gait_period > 0)) return bad(log, env, "gait_period", d->gait_period, "must be > 0");
-    if (!(d->tolerance > 0 && d->tolerance < 1e-2)) return bad(log, env, "tolerance", d->tolerance, "must be in (0, 0.01)");
+    if (!(d->tolerance >= SWIMMER_TOLERANCE_MIN && d->tolerance < SWIMMER_TOLERANCE_MAX))
+        return bad(log, env, "tolerance", d->tolerance, "must be in [1e-13, 0.01)");
     return 0;
+}
+
+/* Pieces (quarter periods of the Purcell square, or periods of the ellipse) of a built-in gait
+ * in [t, t + h]: the work one doStep may take is bounded by refusing more than
+ * SWIMMER_MAX_GAIT_PIECES, and a period too short to be resolved at time t (corner times that
+ * no longer advance in double precision) is refused too. Returns 0 or -1 (logged). */
+int swimmer_check_gait_work(const SwimmerData *d, double t, double h, swimmer_logger log, void *env)
+{
+    char msg[320];
+    const double piece = d->gait == 1 ? d->gait_period / 4.0 : d->gait_period;
+    const double pieces = h / piece, scale = fmax(1.0, fmax(fabs(t), fabs(t + h)));
+    if (d->gait == 0) return 0;
+    if (!(piece > 1e-12 * scale)) {
+        snprintf(msg, sizeof msg,
+                 "gait_period = %g is too short to resolve at time %g (corner times would not advance); "
+                 "use gait_period > %g", d->gait_period, t, (d->gait == 1 ? 4e-12 : 1e-12) * scale);
+    } else if (!(pieces <= SWIMMER_MAX_GAIT_PIECES)) {
+        snprintf(msg, sizeof msg,
+                 "gait_period = %g is too short for a step of %g: it would take %.3g gait %s in one step "
+                 "(at most %g); use a longer gait_period or shorter steps",
+                 d->gait_period, h, pieces, d->gait == 1 ? "corners" : "cycles", (double)SWIMMER_MAX_GAIT_PIECES);
+    } else {
+        return 0;
+    }
+    if (log) log(env, 1, msg);
+    return -1;
 }
 
 /* Shape and shape velocity at time t (relative to the experiment start, stored in state). */
@@ -247,13 +274,14 @@ int swimmer_step(SwimmerData *d, double h, swimmer_logger log, void *env)
     double y[5], t = d->time, t_end = d->time + h, h_next = d->step_size;
     int i;
     if (!isfinite(d->alpha1_dot) || !isfinite(d->alpha2_dot)) {
-        if (log) log(env, 1, "Input alpha1_dot or alpha2_dot is not finite; the step was rejected and the state kept");
+        if (log) log(env, 1, "Input alpha1_dot or alpha2_dot is not finite; the step was rejected");
         return -1;
     }
     if (!(h >= 0) || !isfinite(h)) {
         if (log) log(env, 1, "Communication step size must be finite and >= 0");
         return -1;
     }
+    if (swimmer_check_gait_work(d, t, h, log, env) != 0) return -1;
     memcpy(y, d->state, sizeof y);
     while (t < t_end) {
         double piece = t_end;
@@ -261,8 +289,12 @@ int swimmer_step(SwimmerData *d, double h, swimmer_logger log, void *env)
             const double next = next_corner(d, t);
             if (next < t_end - 1e-12 * fmax(1.0, fabs(t_end))) piece = next;
         }
+        if (!(piece > t)) { /* cannot happen after the check above; never spin if it does */
+            if (log) log(env, 1, "Integration made no progress in time; state kept");
+            return -1;
+        }
         if (integrate_piece(d, t, piece, y, &h_next) != 0) {
-            if (log) log(env, 1, "Integration failed (singular shape or step-size underflow); state kept");
+            if (log) log(env, 1, "Integration failed (singular shape or step-size underflow); the step was rejected");
             return -1;
         }
         t = piece;
@@ -270,7 +302,7 @@ int swimmer_step(SwimmerData *d, double h, swimmer_logger log, void *env)
     set_gait_shape(d, t_end, y);
     for (i = 0; i < 5; ++i)
         if (!isfinite(y[i])) {
-            if (log) log(env, 1, "State became non-finite; the step was rejected and the state kept");
+            if (log) log(env, 1, "State became non-finite; the step was rejected");
             return -1;
         }
     memcpy(d->state, y, sizeof y);
@@ -293,11 +325,17 @@ int swimmer_derivatives(const SwimmerData *d, double dx[SWIMMER_STATES])
     return 0;
 }
 
-int swimmer_event(SwimmerData *d, int *next_defined, double *next)
+int swimmer_event(SwimmerData *d, int *next_defined, double *next, swimmer_logger log, void *env)
 {
-    const int moved = set_gait_shape(d, d->time, d->state);
+    int moved;
+    if (swimmer_check_gait_work(d, d->time, 0.0, log, env) != 0) return -1;
+    moved = set_gait_shape(d, d->time, d->state);
     *next = d->gait == 1 ? next_corner(d, d->time) : 0.0;
     *next_defined = d->gait == 1 && isfinite(*next);
+    if (*next_defined && !(*next > d->time)) {
+        if (log) log(env, 1, "gait_period is too short: the next corner of the square is not after the current time");
+        return -1;
+    }
     return moved;
 }
 

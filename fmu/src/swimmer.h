@@ -23,6 +23,12 @@ typedef struct {
     double step_size; /* the integrator's step-size controller, carried between doSteps */
 } SwimmerData;
 
+/* The relative tolerance range of the integrator (as the Python model's TOLERANCE_RANGE) and
+ * the most gait pieces (Purcell corners or ellipse cycles) one step may span. */
+#define SWIMMER_TOLERANCE_MIN 1e-13
+#define SWIMMER_TOLERANCE_MAX 1e-2
+#define SWIMMER_MAX_GAIT_PIECES 100000
+
 /* Set parameter and input defaults (from the variable table). */
 void swimmer_defaults(SwimmerData *d);
 /* Check every parameter; on failure log "<name> = <value>: <why>" and return -1. */
@@ -37,8 +43,12 @@ int swimmer_step(SwimmerData *d, double h, swimmer_logger log, void *env);
 /* d/dt of state [alpha1, alpha2, x, y, theta] at (time, state) (model exchange). Returns 0/-1. */
 int swimmer_derivatives(const SwimmerData *d, double dx[SWIMMER_STATES]);
 /* Model-exchange event at d->time: put the shape of a built-in gait back on its curve (returns
- * 1 if that changed the state) and give the next time event (the square's next corner). */
-int swimmer_event(SwimmerData *d, int *next_defined, double *next);
+ * 1 if that changed the state) and give the next time event (the square's next corner).
+ * Returns -1 (logged) if the gait period is too short to resolve at this time. */
+int swimmer_event(SwimmerData *d, int *next_defined, double *next, swimmer_logger log, void *env);
+/* 0 if a built-in gait's pieces over [t, t + h] are resolvable and few enough for one step,
+ * else logs a message naming gait_period and returns -1. */
+int swimmer_check_gait_work(const SwimmerData *d, double t, double h, swimmer_logger log, void *env);
 /* Outputs at the current state: xi[3], and the optimized frame pose opt[3]. Returns 0/-1.
  * opt is NaN when the embedded optimized-frame table is for another swimmer (see below). */
 int swimmer_outputs(const SwimmerData *d, double xi[3], double opt[3]);
