@@ -43,8 +43,10 @@ def _angle(text: str) -> float:
         value = float(text)
     except ValueError:
         raise argparse.ArgumentTypeError(f"shape angle {text!r} is not a number") from None
-    if not math.isfinite(value):
-        raise argparse.ArgumentTypeError(f"shape angle {text!r} must be finite")
+    if not abs(value) <= 2 * math.pi:
+        raise argparse.ArgumentTypeError(
+            f"shape angle {text!r} must be a joint angle in radians, |angle| ≤ 2π"
+        )
     return value
 
 

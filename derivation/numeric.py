@@ -9,6 +9,13 @@ in give ``(..., 3, 2)`` for A, ``(..., 2, 3, 2)`` for ∂A (axis −3 is ∂/∂
 
 No SymPy is imported when the generated module is in the cache (see :mod:`.cache`), so a model
 process starts in numpy time; on a cache miss the derivation runs once and fills it.
+
+Evaluation is nondimensional: the generated code runs with the link half-length L = 1 and unit
+density (high Re) or drag constant (low Re), and results are scaled back — lengths (the x, y
+rows of A, link positions) by L, the metric by its energy scale k L³ (low Re) or ρ L⁴ (high Re).
+So A is exact for any representable length or density; only M's own magnitude scales.
+Where the connection is singular (D = 0, the kinematic snake on α1 = α2) evaluation raises
+:class:`SingularShape` instead of returning NaN.
 """
 
 from dataclasses import dataclass
@@ -54,6 +61,20 @@ def numeric_swimmer(regime: str, **params: Any) -> "NumericSwimmer":
     return NumericSwimmer(regime, evaluator_source(regime, variant), symbol_values(regime, given))
 
 
+class SingularShape(ValueError):
+    """The local connection is undefined at a requested shape (its denominator D vanishes)."""
+
+
+def _scales(regime: str, values: dict[str, float]) -> tuple[dict[str, float], float, float]:
+    """(dimensionless symbol values, length scale L, energy scale) of physical symbol values."""
+    L = values["L"]
+    if regime == "low_re":
+        return {"L": 1.0, "k": 1.0, "r": values["r"]}, L, values["k"] * L**3
+    rho = values["rho"]
+    hat = {"L": 1.0, "b": values["b"] / L, "rho": 1.0, "rho_b": values["rho_b"] / rho}
+    return {**hat, "kappa": values["kappa"]}, L, rho * L**4
+
+
 def _as_shapes(alpha1, alpha2) -> tuple[np.ndarray, np.ndarray]:
     a1, a2 = np.broadcast_arrays(np.asarray(alpha1, dtype=float), np.asarray(alpha2, dtype=float))
     if not (np.all(np.isfinite(a1)) and np.all(np.isfinite(a2))):
@@ -73,18 +94,39 @@ class NumericSwimmer:
             raise ValueError(f"generated code is for {namespace['STRUCTURE']}, not {regime}")
         self.regime = regime
         self.values = dict(values)
+        self._hat, self._length, self._energy = _scales(regime, self.values)
+        self._rows = np.array([self._length, self._length, 1.0])[:, None]  # A's x, y rows: L
         self._n = namespace["N_BASE"]
         self._code = namespace
 
     def _call(self, name: str, alpha1, alpha2) -> np.ndarray:
         a1, a2 = _as_shapes(alpha1, alpha2)
-        out = self._code[name](a1, a2, self.values)
+        with np.errstate(all="ignore"):
+            out = self._code[name](a1, a2, self._hat)
         return np.stack([np.broadcast_to(v, a1.shape) for v in out], axis=-1)
+
+    def _check_denominator(self, d: np.ndarray, alpha1, alpha2) -> None:
+        bad = ~(np.isfinite(d) & (d != 0))
+        if np.any(bad):
+            shapes = [np.broadcast_to(np.asarray(a, float), d.shape)[bad] for a in (alpha1, alpha2)]
+            a1, a2 = shapes[0][0], shapes[1][0]
+            where = "" if d.ndim == 0 else f" ({np.count_nonzero(bad)} of {d.size} shapes)"
+            hint = (
+                ": drag_model=kinematic_snake is singular wherever alpha1 = alpha2"
+                if self.regime == "low_re" and abs(a1 - a2) < 1e-8
+                else ""
+            )
+            raise SingularShape(
+                f"the local connection is singular at (alpha1, alpha2) = ({a1:g}, {a2:g}){where}"
+                + hint
+            )
 
     def connection(self, alpha1, alpha2) -> np.ndarray:
         """A(r), shape (..., 3, 2); ξ = −A ṙ."""
         p = self._call("base", alpha1, alpha2)
-        return p[..., 1:7].reshape(*p.shape[:-1], 3, 2) / p[..., :1, None]
+        self._check_denominator(p[..., 0], alpha1, alpha2)
+        with np.errstate(all="ignore"):
+            return p[..., 1:7].reshape(*p.shape[:-1], 3, 2) / p[..., :1, None] * self._rows
 
     def metric(self, alpha1, alpha2) -> np.ndarray:
         """M(r), shape (..., 2, 2)."""
@@ -93,6 +135,7 @@ class NumericSwimmer:
     def geometry(self, alpha1, alpha2) -> Geometry:
         """A, M and their exact α-derivatives at once (one evaluation of the generated code)."""
         p = self._call("pieces", alpha1, alpha2)
+        self._check_denominator(p[..., 0], alpha1, alpha2)
         n, lead = self._n, p.shape[:-1]
         d = p[..., 0][..., None, None]
         a = p[..., 1:7].reshape(*lead, 3, 2) / d
@@ -103,17 +146,19 @@ class NumericSwimmer:
             dd = q[..., 0][..., None, None]
             da.append((q[..., 1:7].reshape(*lead, 3, 2) - a * dd) / d)
             dm.append((q[..., 7:11].reshape(*lead, 2, 2) - m * dd) / d)
-        return Geometry(a, np.stack(da, axis=-3), m, np.stack(dm, axis=-3))
+        rows, e = self._rows, self._energy
+        return Geometry(a * rows, np.stack(da, axis=-3) * rows, m * e, np.stack(dm, axis=-3) * e)
 
     def link_poses(self, alpha1, alpha2) -> np.ndarray:
         """(x, y, θ) of each link centre in the middle-link frame, shape (..., 3 links, 3)."""
         p = self._call("link_poses", alpha1, alpha2)
-        return p.reshape(*p.shape[:-1], 3, 3)
+        return p.reshape(*p.shape[:-1], 3, 3) * np.array([self._length, self._length, 1.0])
 
     def omega(self, alpha1, alpha2) -> np.ndarray:
         """Ω = Σ JᵢᵀTᵢJᵢ, shape (..., 5, 5): drag (low Re) or mass (high Re) matrix, (ξ, ṙ)."""
         p = self._call("omega", alpha1, alpha2)
-        return p.reshape(*p.shape[:-1], 5, 5)
+        s = 1.0 / np.array([self._length, self._length, 1.0, 1.0, 1.0])  # Ω = e S⁻¹ Ω̂ S⁻¹
+        return p.reshape(*p.shape[:-1], 5, 5) * (self._energy * s[:, None] * s[None, :])
 
     def body_velocity(self, alpha1, alpha2, alpha1_dot, alpha2_dot) -> np.ndarray:
         """ξ = −A(r) ṙ, shape (..., 3): (ξx, ξy, ξθ) in the middle-link frame."""

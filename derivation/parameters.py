@@ -27,6 +27,9 @@ class Parameter:
     description: str
     minimum: float | None = None  # exclusive lower bound for numbers
     choices: tuple[str, ...] = ()
+    #: inclusive range in which results are representable (evaluation is nondimensional, so A
+    #: is exact at any scale; the bound keeps the metric's energy scale and r³, b⁻⁴ finite)
+    span: tuple[float, float] = (1e-60, 1e60)
 
     def validate(self, value: Any) -> Any:
         if self.choices:
@@ -43,6 +46,12 @@ class Parameter:
             raise ParameterError(f"parameter {self.name}={value!r} must be finite")
         if self.minimum is not None and not number > self.minimum:
             raise ParameterError(f"parameter {self.name}={value!r} must be > {self.minimum:g}")
+        lo, hi = self.span
+        if not lo <= number <= hi:
+            raise ParameterError(
+                f"parameter {self.name}={value!r} is outside [{lo:g}, {hi:g}], the range in "
+                "which swimgeom's results are representable in double precision"
+            )
         return value
 
 
@@ -51,7 +60,9 @@ PARAMETERS: dict[str, dict[str, Parameter]] = {
         p.name: p
         for p in (
             Parameter("length", 1, "m", "total swimmer length (three equal links)", 0),
-            Parameter("drag_ratio", 2, "1", "lateral / longitudinal drag ratio r", 0),
+            Parameter(
+                "drag_ratio", 2, "1", "lateral / longitudinal drag ratio r", 0, span=(1e-12, 1e12)
+            ),
             Parameter(
                 "drag_coefficient", 1, "N s m^-2", "longitudinal drag per unit length, k/2", 0
             ),
@@ -68,7 +79,9 @@ PARAMETERS: dict[str, dict[str, Parameter]] = {
         p.name: p
         for p in (
             Parameter("length", 1, "m", "total swimmer length (three equal elliptical links)", 0),
-            Parameter("aspect_ratio", 10, "1", "link ellipse semi-axes ratio a/b", 1),
+            Parameter(
+                "aspect_ratio", 10, "1", "link ellipse semi-axes ratio a/b", 1, span=(1, 1e12)
+            ),
             Parameter("fluid_density", 1, "kg m^-2", "fluid density ρ (planar)", 0),
             Parameter(
                 "body_density", None, "kg m^-2", "link density ρ_b (default: = fluid density)", 0

@@ -174,6 +174,10 @@ def config_h(guid_text: str, starts: dict[str, float]) -> str:
             vs = [v for v in VARIABLES if v.type == kind and v.causality == causality]
             body = " ".join(f"X({v.name})" for v in vs)
             lines.append(f"#define SWIMGEOM_{ctype}_{causality.upper()}S(X) {body}")
+    lines.append(
+        "#define SWIMGEOM_PARAMETER_SPANS(X) "
+        + " ".join(f"X({n}, {float(lo)!r}, {float(hi)!r})" for n, (lo, hi) in parameter_spans().items())
+    )
     initial = [v for v in VARIABLES if v.causality in ("parameter", "input")]
     lines.append(
         "#define SWIMGEOM_START_VALUES(X) "
@@ -181,6 +185,19 @@ def config_h(guid_text: str, starts: dict[str, float]) -> str:
     )
     lines += ["", "#endif", ""]
     return "\n".join(lines)
+
+
+def parameter_spans() -> dict[str, tuple[float, float]]:
+    """The representable range of each FMU parameter that is also a Python model parameter
+    (from swimgeom.derivation.parameters: one source for both)."""
+    from swimgeom.derivation.parameters import PARAMETERS
+
+    table = {**PARAMETERS["low_re"], **PARAMETERS["high_re"]}
+    return {
+        v.name: table[v.name].span
+        for v in VARIABLES
+        if v.causality == "parameter" and v.type == "Real" and v.name in table
+    }
 
 
 def _units() -> list[str]:

@@ -31,6 +31,12 @@ def _params(args, *outputs: str) -> dict:
     or path fails before any work."""
     check_regime(args.regime)
     params = canonical(args.regime, **parse_params(args.param))
+    if params.get("drag_model") == "kinematic_snake":
+        raise ParameterError(
+            "drag_model=kinematic_snake is singular wherever alpha1 = alpha2, a line through "
+            "every shape grid, so the grid-based steps cannot use it; evaluate it off that line "
+            "with `swimgeom inspect low_re --param drag_model=kinematic_snake --at A1 A2`"
+        )
     for out in outputs:
         check_writable(Path(out))
     return params

@@ -689,3 +689,28 @@ def test_deserialized_states_are_validated(built, version, capfd):
         s.doStep(currentCommunicationPoint=0.0, communicationStepSize=0.1)
     assert "gait_period = 1e-09 is too short for a step of 0.1" in capfd.readouterr().out
     s.freeInstance()
+
+
+@pytest.mark.parametrize("regime", [1, 2])
+def test_fmu_is_exact_at_extreme_lengths(built, regime):
+    """The FMU evaluates A nondimensionally like the Python model: any representable length
+    scales the displacement exactly (1e-36 and 1e35 used to underflow or overflow)."""
+    unit = checks.simulate_purcell(built["fmi2"], regime, 1.0)
+    for length in (1e-36, 1e35):
+        got = checks.simulate_purcell(built["fmi2"], regime, 1.0, length=length)
+        np.testing.assert_allclose(got["x"] / length, unit["x"], rtol=1e-10)
+        np.testing.assert_allclose(got["theta"], unit["theta"], rtol=1e-10, atol=1e-12)
+
+
+def test_fmu_parameter_spans_are_the_python_ones(built, capfd):
+    from fmpy.fmi1 import FMICallException
+
+    from swimgeom.fmu.variables import parameter_spans
+
+    assert parameter_spans()["length"] == (1e-60, 1e60)
+    assert parameter_spans()["drag_ratio"] == (1e-12, 1e12)
+    _, _, s = _initialized_slave(built, "fmi2", length=1e70)
+    with pytest.raises(FMICallException):
+        s.exitInitializationMode()
+    assert "length = 1e+70: must be in [1e-60, 1e+60]" in capfd.readouterr().out
+    s.freeInstance()

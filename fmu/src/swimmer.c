@@ -49,6 +49,16 @@ int swimmer_validate(const SwimmerData *d, swimmer_logger log, void *env)
     if (!(d->drag_ratio > 0)) return bad(log, env, "drag_ratio", d->drag_ratio, "must be > 0");
     if (!(d->aspect_ratio > 1)) return bad(log, env, "aspect_ratio", d->aspect_ratio, "must be > 1");
     if (!(d->fluid_density > 0)) return bad(log, env, "fluid_density", d->fluid_density, "must be > 0");
+    {
+        char why[96];
+#define X(name, lo, hi)                                                                   \
+        if (!(d->name >= (lo) && d->name <= (hi))) {                                         \
+            snprintf(why, sizeof why, "must be in [%g, %g] (representable results)", lo, hi); \
+            return bad(log, env, #name, d->name, why);                                         \
+        }
+        SWIMGEOM_PARAMETER_SPANS(X)
+#undef X
+    }
     if (!(d->gait_period > 0)) return bad(log, env, "gait_period", d->gait_period, "must be > 0");
     if (!(d->tolerance >= SWIMMER_TOLERANCE_MIN && d->tolerance < SWIMMER_TOLERANCE_MAX))
         return bad(log, env, "tolerance", d->tolerance, "must be in [1e-13, 0.01)");
@@ -111,18 +121,24 @@ static void shape_at(const SwimmerData *d, double t, const double y[5], double r
     }
 }
 
+/* A(r), evaluated nondimensionally (half-length 1, unit density or drag constant) and scaled
+ * back: only the x, y rows carry a length. So A is exact at any representable length; the
+ * fluid density cancels (the links are at the fluid density). */
 static int connection(const SwimmerData *d, const double r[2], double A[6])
 {
     const double L = d->length / 6.0;
+    int status, i;
     if (d->regime == 1) {
-        const swimgeom_low_re_params p = {.L = L, .k = 2.0, .r = d->drag_ratio};
-        return swimgeom_low_re_connection(&p, r[0], r[1], A);
+        const swimgeom_low_re_params p = {.L = 1.0, .k = 1.0, .r = d->drag_ratio};
+        status = swimgeom_low_re_connection(&p, r[0], r[1], A);
     } else {
         const swimgeom_high_re_params p = {
-            .L = L, .b = L / d->aspect_ratio, .rho = d->fluid_density, .rho_b = d->fluid_density,
+            .L = 1.0, .b = 1.0 / d->aspect_ratio, .rho = 1.0, .rho_b = 1.0,
             .kappa = d->added_mass == 1 ? 1.0 : M_PI / 8.0};
-        return swimgeom_high_re_connection(&p, r[0], r[1], A);
+        status = swimgeom_high_re_connection(&p, r[0], r[1], A);
     }
+    for (i = 0; i < 4; ++i) A[i] *= L;
+    return status;
 }
 
 /* Body velocity xi = -A(r) rdot. Returns -1 where A is singular or not finite. */
