@@ -1,10 +1,12 @@
 """Benchmark of the FMU (issue 4). Prints figures; asserts nothing.
 
-A C driver calls fmi2DoStep directly (low-Re Purcell gait, step 0.01, default tolerance 1e-10);
-the baseline, measured in the same run, is the Python model with scipy's solve_ivp (DOP853,
-rtol = atol = 1e-10) producing the same 100 communication points per cycle.
+A C driver calls fmi2DoStep directly (low-Re Purcell gait, step 0.01, default tolerance 1e-10),
+five interleaved runs per FMU (this VM's speed drifts, so medians and same-run ratios are the
+figures to read). Baselines measured in the same run: the Python model with scipy's solve_ivp
+(DOP853, rtol = atol = 1e-10) producing the same 100 communication points per cycle, and
+optionally another FMU (e.g. one built from an earlier commit) for an A/B ratio.
 
-    uv run python benchmarks/fmu_speed.py [results/fmu/ThreeLinkSwimmer.fmu]
+    uv run python benchmarks/fmu_speed.py [FMU [BASELINE_FMU]]
 """
 
 import re
@@ -25,27 +27,35 @@ from swimgeom.model import gait, strokes
 DRIVER = Path(__file__).parents[1] / "tests" / "c" / "fmi2_driver.c"
 
 
-def main(fmu: Path) -> None:
+def unpack(fmu: Path, where: Path) -> tuple[Path, str]:
+    """(shared library, GUID) of an FMU extracted under ``where``."""
+    with zipfile.ZipFile(fmu) as z:
+        z.extractall(where)
+        guid = re.search(r'guid="([^"]+)"', z.read("modelDescription.xml").decode()).group(1)
+    return where / "binaries" / "linux64" / "ThreeLinkSwimmer.so", guid
+
+
+def rates(fmus: list[Path], runs: int = 5, n: int = 400_000) -> list[list[float]]:
+    """doSteps per second of each FMU, ``runs`` interleaved runs each."""
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
-        with zipfile.ZipFile(fmu) as z:
-            z.extractall(tmp)
-            guid = re.search(r'guid="([^"]+)"', z.read("modelDescription.xml").decode()).group(1)
         exe = tmp / "driver"
         subprocess.run(
             ["cc", "-std=c99", "-O2", f"-I{HEADERS}", str(DRIVER), "-o", str(exe), "-ldl", "-lm"],
             check=True,
         )
-        lib = tmp / "binaries" / "linux64" / "ThreeLinkSwimmer.so"
-        n = 200_000
-        rate = float(
-            subprocess.run(
-                [str(exe), str(lib), "bench", guid, str(n)],
-                capture_output=True,
-                text=True,
-                check=True,
-            ).stdout
-        )
+        libs = [unpack(f, tmp / str(i)) for i, f in enumerate(fmus)]
+        out = [[] for _ in fmus]
+        for _ in range(runs):
+            for k, (lib, guid) in enumerate(libs):
+                run = [str(exe), str(lib), "bench", guid, str(n)]
+                out[k].append(float(subprocess.run(run, capture_output=True, text=True).stdout))
+        return out
+
+
+def main(fmu: Path, baseline: Path | None = None) -> None:
+    measured = rates([fmu] if baseline is None else [fmu, baseline])
+    rate = float(np.median(measured[0]))
     xi = gait.original_frame(derive("low_re").numeric())
     stroke = strokes.purcell_square(1.0)
 
@@ -71,7 +81,17 @@ def main(fmu: Path) -> None:
         )
         y = sol.y[:, -1]
     py_rate = 100 / (time.perf_counter() - t0)
-    print(f"FMU doStep (C driver): {rate:,.0f} communication steps/s (target ≥ 1,000,000)")
+    print(
+        f"FMU doStep (C driver): median {rate:,.0f} communication steps/s "
+        f"(min {min(measured[0]):,.0f}, max {max(measured[0]):,.0f}; target ≥ 4,000,000)"
+    )
+    if baseline is not None:
+        base = float(np.median(measured[1]))
+        ratios = [a / b for a, b in zip(*measured, strict=True)]
+        print(
+            f"baseline {baseline}: median {base:,.0f} steps/s → ×{rate / base:.2f} "
+            f"(per interleaved pair: {', '.join(f'{r:.2f}' for r in ratios)})"
+        )
     print(
         f"Python model (scipy DOP853, same trajectory, 1e-10): {py_rate:,.0f} steps/s "
         f"→ FMU ×{rate / py_rate:,.0f}"
@@ -79,4 +99,5 @@ def main(fmu: Path) -> None:
 
 
 if __name__ == "__main__":
-    main(Path(sys.argv[1] if len(sys.argv) > 1 else "results/fmu/ThreeLinkSwimmer.fmu"))
+    args = [Path(a) for a in sys.argv[1:3]]
+    main(args[0] if args else Path("results/fmu/ThreeLinkSwimmer.fmu"), *args[1:])

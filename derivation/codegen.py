@@ -44,16 +44,6 @@ def _cse(exprs: list[sp.Expr], shape, params: dict[sp.Symbol, str]):
     return sp.cse(exprs, symbols=sp.numbered_symbols("t"), order="canonical")
 
 
-def _c_function(name: str, signature: str, exprs: list[sp.Expr], params, shape) -> str:
-    """One C function computing ``out[i] = exprs[i]`` with common subexpressions shared."""
-    temps, reduced = _cse(exprs, shape, {s: f"p->{s.name}" for s in params})
-    lines = [f"void {name}({signature})", "{"]
-    lines += [f"    const double {t} = {sp.ccode(v, standard='c99')};" for t, v in temps]
-    lines += [f"    out[{i}] = {sp.ccode(v, standard='c99')};" for i, v in enumerate(reduced)]
-    lines.append("}")
-    return "\n".join(lines)
-
-
 def _numpy_function(name: str, doc: str, exprs: list[sp.Expr], shape) -> str:
     """``def name(alpha1, alpha2, p)`` returning ``[exprs…]`` (p: symbol values by name)."""
     used = sorted({s.name for e in exprs for s in e.free_symbols} - {str(a) for a in shape})
@@ -108,18 +98,74 @@ N_BASE = {N_BASE}
 '''
 
 
+def _trig_symbols(exprs: list[sp.Expr], shape) -> list[sp.Expr]:
+    """sin α_j, cos α_j as the C arguments s1, c1, s2, c2 (the pieces are polynomials in them)."""
+    subs = {}
+    for j, a in enumerate(shape, 1):
+        subs[sp.sin(a)] = sp.Symbol(f"s{j}")
+        subs[sp.cos(a)] = sp.Symbol(f"c{j}")
+    return [e.xreplace(subs) for e in exprs]
+
+
+def split_coefficients(exprs: list[sp.Expr], shape) -> tuple[list[sp.Expr], list[sp.Expr]]:
+    """Each expression Σ_m P_m(params) · trig_m (the form :mod:`.trigpoly` collects) written
+    as Σ_m c_j · trig_m: returns (the parameter-only coefficients P_j, deduplicated, in first
+    use order; the expressions in the symbols ``c[j]``). Constant coefficients stay numbers."""
+    index: dict[sp.Expr, sp.Symbol] = {}
+    out = []
+    for e in exprs:
+        groups: dict[sp.Expr, list[sp.Expr]] = {}
+        for term in sp.Add.make_args(e):
+            coeff, trig = term.as_independent(*shape, as_Add=False)
+            groups.setdefault(trig, []).append(coeff)
+        terms = []
+        for trig, parts in groups.items():
+            coeff = sp.Add(*parts)
+            if not coeff.is_number:
+                if coeff not in index:
+                    index[coeff] = sp.Symbol(f"c->c[{len(index)}]")
+                coeff = index[coeff]
+            terms.append(coeff * trig)
+        out.append(sp.Add(*terms))
+    return list(index), out
+
+
+def _c_statements(temps, reduced, out: str) -> list[str]:
+    lines = [f"    const double {t} = {sp.ccode(v, standard='c99')};" for t, v in temps]
+    return lines + [
+        f"    {out}[{i}] = {sp.ccode(v, standard='c99')};"
+        for i, v in enumerate(reduced)
+    ]
+
+
+
 def generate_c(derivation) -> tuple[str, str]:
     """(header, source) of the C99 evaluators for one derivation.
 
+    Parameter-only subexpressions (the coefficients of every trigonometric monomial) are
+    hoisted into ``<prefix>_prepare``, run once per parameter set; the per-shape functions
+    ``*_trig`` take the sines and cosines of the joint angles (a caller that knows one of them
+    already, as along a Purcell edge, skips its ``sincos``) and only form their products. The
+    functions taking parameters and angles directly prepare on every call (convenient, slower).
+
     Never cached: C ends up compiled into the FMUs, so it is printed afresh from the (data-only)
-    cached derivation each time (about 1 s for both regimes).
+    cached derivation each time (a second or two for both regimes).
     """
     prefix = c_prefix(derivation)
     params = list(derivation.free_parameters)
+    shape = derivation.shape
     guard = prefix.upper() + "_H"
-    ptype = f"{prefix}_params"
-    sig = f"const {ptype} *p, double alpha1, double alpha2, double out[%d]"
+    ptype, ctype = f"{prefix}_params", f"{prefix}_coefficients"
+    trig = "double s1, double c1, double s2, double c2"  # sin α1, cos α1, sin α2, cos α2
+    sig = f"const {ctype} *c, {trig}, double out[%d]"
     fields = "\n".join(f"    double {s.name}; /* {SYMBOL_MEANING[s.name]} */" for s in params)
+    pieces = derivation.closed_form.pieces()
+    coefficients, split = split_coefficients(pieces, shape)
+    prep_temps, prep_reduced = _cse(coefficients, shape, {s: f"p->{s.name}" for s in params})
+    split = _trig_symbols(split, shape)
+    base_temps, base_reduced = _cse(split[:N_CONNECTION], shape, {})
+    all_temps, all_reduced = _cse(split, shape, {})
+    n_coefficients = len(coefficients)
     banner = (
         f"/* {_generated_by(derivation)}\n"
         " * Do not edit: regenerate with `swimgeom codegen`.\n"
@@ -135,23 +181,45 @@ typedef struct {{
 {fields}
 }} {ptype};
 
+/* The parameter-only coefficients of every trigonometric monomial (see {prefix}_prepare). */
+typedef struct {{
+    double c[{n_coefficients}];
+}} {ctype};
+
+/* Coefficients for a parameter set: call once, then evaluate shapes with the *_trig functions,
+ * which take s1 = sin alpha1, c1 = cos alpha1, s2 = sin alpha2, c2 = cos alpha2. */
+void {prefix}_prepare(const {ptype} *p, {ctype} *c);
 /* Closed-form pieces of A alone: out = [D, N_A[6]] with A = N_A / D. */
-void {prefix}_base(const {ptype} *p, double alpha1, double alpha2, double out[{N_CONNECTION}]);
+void {prefix}_base_trig(const {ctype} *c, {trig}, double out[{N_CONNECTION}]);
 /* [D, N_A[6], N_M[4]] (M = N_M / D) followed by their derivatives w.r.t. alpha1 and alpha2. */
-void {prefix}_pieces(const {ptype} *p, double alpha1, double alpha2, double out[{3 * N_BASE}]);
+void {prefix}_pieces_trig(const {ctype} *c, {trig}, double out[{3 * N_BASE}]);
 /* A(alpha). Returns 0, or -1 (A untouched) where the connection is singular or not finite. */
-int {prefix}_connection(const {ptype} *p, double alpha1, double alpha2, double A[6]);
+int {prefix}_connection_trig(const {ctype} *c, {trig}, double A[6]);
 /* A, dA, M, dM at once; any output pointer may be NULL. Returns 0 or -1 as above. */
+int {prefix}_geometry_trig(const {ctype} *c, {trig},
+    double A[6], double dA[12], double M[4], double dM[8]);
+/* The same from the parameters directly (prepares the coefficients on every call). */
+int {prefix}_connection(const {ptype} *p, double alpha1, double alpha2, double A[6]);
 int {prefix}_geometry(const {ptype} *p, double alpha1, double alpha2,
     double A[6], double dA[12], double M[4], double dM[8]);
 
 #endif
 """
-    pieces = derivation.closed_form.pieces()
-    base_fn = _c_function(
-        f"{prefix}_base", sig % N_CONNECTION, pieces[:N_CONNECTION], params, derivation.shape
+    prepare = "\n".join(
+        [f"void {prefix}_prepare(const {ptype} *p, {ctype} *c)", "{"]
+        + _c_statements(prep_temps, prep_reduced, "c->c")
+        + ["}"]
     )
-    all_fn = _c_function(f"{prefix}_pieces", sig % (3 * N_BASE), pieces, params, derivation.shape)
+    base_fn = "\n".join(
+        [f"void {prefix}_base_trig({sig % N_CONNECTION})", "{"]
+        + _c_statements(base_temps, base_reduced, "out")
+        + ["}"]
+    )
+    all_fn = "\n".join(
+        [f"void {prefix}_pieces_trig({sig % (3 * N_BASE)})", "{"]
+        + _c_statements(all_temps, all_reduced, "out")
+        + ["}"]
+    )
     source = f"""{banner}#include <math.h>
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -159,30 +227,31 @@ int {prefix}_geometry(const {ptype} *p, double alpha1, double alpha2,
 #include <stddef.h>
 #include "{prefix}.h"
 
+{prepare}
+
 {base_fn}
 
 {all_fn}
 
-int {prefix}_connection(const {ptype} *p, double alpha1, double alpha2, double A[6])
+int {prefix}_connection_trig(const {ctype} *c, {trig}, double A[6])
 {{
-    double q[{N_CONNECTION}];
+    double q[{N_CONNECTION}], inv;
     int i;
-    {prefix}_base(p, alpha1, alpha2, q);
+    {prefix}_base_trig(c, s1, c1, s2, c2, q);
     if (q[0] == 0.0 || !isfinite(q[0])) return -1;
-    for (i = 0; i < 6; ++i) {{
-        const double v = q[1 + i] / q[0];
-        if (!isfinite(v)) return -1;
-        A[i] = v;
-    }}
+    inv = 1.0 / q[0];
+    for (i = 0; i < 6; ++i) q[1 + i] *= inv;
+    for (i = 0; i < 6; ++i) if (!isfinite(q[1 + i])) return -1;
+    for (i = 0; i < 6; ++i) A[i] = q[1 + i];
     return 0;
 }}
 
-int {prefix}_geometry(const {ptype} *p, double alpha1, double alpha2,
+int {prefix}_geometry_trig(const {ctype} *c, {trig},
     double A[6], double dA[12], double M[4], double dM[8])
 {{
     double q[{3 * N_BASE}], a[6], m[4];
     int i, j;
-    {prefix}_pieces(p, alpha1, alpha2, q);
+    {prefix}_pieces_trig(c, s1, c1, s2, c2, q);
     if (q[0] == 0.0 || !isfinite(q[0])) return -1;
     for (i = 0; i < {3 * N_BASE}; ++i) if (!isfinite(q[i])) return -1;
     for (i = 0; i < 6; ++i) a[i] = q[1 + i] / q[0];
@@ -195,6 +264,22 @@ int {prefix}_geometry(const {ptype} *p, double alpha1, double alpha2,
     for (i = 0; i < 6; ++i) if (A) A[i] = a[i];
     for (i = 0; i < 4; ++i) if (M) M[i] = m[i];
     return 0;
+}}
+
+int {prefix}_connection(const {ptype} *p, double alpha1, double alpha2, double A[6])
+{{
+    {ctype} c;
+    {prefix}_prepare(p, &c);
+    return {prefix}_connection_trig(&c, sin(alpha1), cos(alpha1), sin(alpha2), cos(alpha2), A);
+}}
+
+int {prefix}_geometry(const {ptype} *p, double alpha1, double alpha2,
+    double A[6], double dA[12], double M[4], double dM[8])
+{{
+    {ctype} c;
+    {prefix}_prepare(p, &c);
+    return {prefix}_geometry_trig(&c, sin(alpha1), cos(alpha1), sin(alpha2), cos(alpha2),
+        A, dA, M, dM);
 }}
 """
     return header, source

@@ -22,7 +22,6 @@ from swimgeom.fmu import checks
 from swimgeom.model import analysis, gait, se2, strokes
 from swimgeom.model.fields import Grid
 
-
 pytestmark = pytest.mark.slow  # builds and imports the FMUs
 DRIVER = Path(__file__).parent / "c" / "fmi2_driver.c"
 HEADERS = fmu_build.HEADERS

@@ -14,7 +14,6 @@ from pathlib import Path
 
 import pytest
 
-
 pytestmark = pytest.mark.slow  # the Snakemake workflow end to end
 ROOT = Path(__file__).resolve().parents[1]
 SOURCES = [

@@ -328,6 +328,7 @@ int instance_set_state(Instance *c, const void *state)
     if (snapshot_check(c, s, "SetFMUState") != 0) return instance_fail(c);
     c->state = s->state;
     c->data = s->data;
+    swimmer_prepare(&c->data); /* coefficients follow from the checked parameters */
     return 0;
 }
 

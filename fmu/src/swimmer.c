@@ -9,8 +9,6 @@
 
 #include "beta_tables.h"
 #include "config.h"
-#include "swimgeom_high_re.h"
-#include "swimgeom_low_re.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -97,10 +95,10 @@ static void shape_at(const SwimmerData *d, double t, const double y[5], double r
     if (d->gait == 1) {
         const double a = d->gait_amplitude, T = d->gait_period;
         const double v[5][2] = {{a, a}, {a, -a}, {-a, -a}, {-a, a}, {a, a}};
-        double s = fmod(t, T) / T, edge;
+        const double u = t / T;
+        double s = u - floor(u), edge; /* phase in [0, 1) (floor, not fmod: a third the cost) */
         int k;
         if (!isfinite(s)) s = 0.0; /* invalid period or time: outputs become NaN, never UB */
-        if (s < 0) s += 1.0;
         edge = floor(4.0 * s);
         k = edge >= 3.0 ? 3 : edge <= 0.0 ? 0 : (int)edge;
         r[0] = v[k][0] + (4.0 * s - k) * (v[k + 1][0] - v[k][0]);
@@ -121,42 +119,75 @@ static void shape_at(const SwimmerData *d, double t, const double y[5], double r
     }
 }
 
-/* A(r), evaluated nondimensionally (half-length 1, unit density or drag constant) and scaled
- * back: only the x, y rows carry a length. So A is exact at any representable length; the
- * fluid density cancels (the links are at the fluid density). */
-static int connection(const SwimmerData *d, const double r[2], double A[6])
+/* The connection is evaluated nondimensionally (half-length 1, unit density or drag constant)
+ * and scaled back: only the x, y rows carry a length. So A is exact at any representable
+ * length; the fluid density cancels (the links are at the fluid density). */
+void swimmer_prepare(SwimmerData *d)
 {
-    const double L = d->length / 6.0;
-    int status, i;
     if (d->regime == 1) {
         const swimgeom_low_re_params p = {.L = 1.0, .k = 1.0, .r = d->drag_ratio};
-        status = swimgeom_low_re_connection(&p, r[0], r[1], A);
+        swimgeom_low_re_prepare(&p, &d->coefficients.low);
     } else {
         const swimgeom_high_re_params p = {
             .L = 1.0, .b = 1.0 / d->aspect_ratio, .rho = 1.0, .rho_b = 1.0,
             .kappa = d->added_mass == 1 ? 1.0 : M_PI / 8.0};
-        status = swimgeom_high_re_connection(&p, r[0], r[1], A);
+        swimgeom_high_re_prepare(&p, &d->coefficients.high);
     }
+}
+
+/* sin and cos of the last angle seen per joint: along a Purcell edge one joint stands still, so
+ * half the sincos calls of an integration piece are saved. Zero-initialize before use. */
+typedef struct {
+    int valid[2];
+    double angle[2], s[2], c[2];
+} TrigCache;
+
+static void trig(TrigCache *cache, int j, double angle, double *s, double *c)
+{
+    if (cache && cache->valid[j] && cache->angle[j] == angle) {
+        *s = cache->s[j];
+        *c = cache->c[j];
+        return;
+    }
+    *s = sin(angle);
+    *c = cos(angle);
+    if (cache) {
+        cache->valid[j] = 1;
+        cache->angle[j] = angle;
+        cache->s[j] = *s;
+        cache->c[j] = *c;
+    }
+}
+
+static int connection(const SwimmerData *d, const double r[2], double A[6], TrigCache *cache)
+{
+    const double L = d->length / 6.0;
+    double s1, c1, s2, c2;
+    int status, i;
+    trig(cache, 0, r[0], &s1, &c1);
+    trig(cache, 1, r[1], &s2, &c2);
+    status = d->regime == 1 ? swimgeom_low_re_connection_trig(&d->coefficients.low, s1, c1, s2, c2, A)
+                            : swimgeom_high_re_connection_trig(&d->coefficients.high, s1, c1, s2, c2, A);
     for (i = 0; i < 4; ++i) A[i] *= L;
     return status;
 }
 
 /* Body velocity xi = -A(r) rdot. Returns -1 where A is singular or not finite. */
-static int xi_of(const SwimmerData *d, const double r[2], const double rdot[2], double xi[3])
+static int xi_of(const SwimmerData *d, const double r[2], const double rdot[2], double xi[3], TrigCache *cache)
 {
     double A[6];
     int i;
-    if (connection(d, r, A) != 0) return -1;
+    if (connection(d, r, A, cache) != 0) return -1;
     for (i = 0; i < 3; ++i) xi[i] = -(A[2 * i] * rdot[0] + A[2 * i + 1] * rdot[1]);
     return 0;
 }
 
 /* xi at (t, y). */
-static int xi_at(const SwimmerData *d, double t, const double y[5], double xi[3])
+static int xi_at(const SwimmerData *d, double t, const double y[5], double xi[3], TrigCache *cache)
 {
     double r[2], rdot[2];
     shape_at(d, t, y, r, rdot);
-    return xi_of(d, r, rdot, xi);
+    return xi_of(d, r, rdot, xi, cache);
 }
 
 /* Put a built-in gait's shape at time t into y (external inputs: y unchanged); 1 if it moved. */
@@ -181,6 +212,7 @@ static double next_corner(const SwimmerData *d, double t)
 
 void swimmer_initialize(SwimmerData *d, double start_time)
 {
+    swimmer_prepare(d);
     d->time = start_time;
     d->step_size = 0.0;
     d->state[0] = d->alpha1_start;
@@ -193,13 +225,14 @@ void swimmer_initialize(SwimmerData *d, double start_time)
 
 /* Body velocity at time tau of a piece that starts at (t0, y0): built-in gaits are functions of
  * time; with external inputs the shape moves linearly, alpha = alpha(t0) + alpha_dot (tau - t0). */
-static int body_velocity(const SwimmerData *d, double tau, double t0, const double y0[5], double xi[3])
+static int body_velocity(const SwimmerData *d, double tau, double t0, const double y0[5], double xi[3],
+                         TrigCache *cache)
 {
     double y[5];
     memcpy(y, y0, sizeof y);
     y[0] += d->alpha1_dot * (tau - t0);
     y[1] += d->alpha2_dot * (tau - t0);
-    return xi_at(d, tau, y, xi);
+    return xi_at(d, tau, y, xi, cache);
 }
 
 /* se(2) bracket with the sign for right action (g' = g xi): Magnus formulas for Y' = A Y carry
@@ -241,6 +274,8 @@ static int integrate_piece(const SwimmerData *d, double t, double t_end, double 
     const double t0 = t;
     double y0[5], h = *h_next > 0 ? *h_next : fmin(t_end - t, d->gait_period / 16.0);
     int steps = 0, i;
+    TrigCache cache;
+    memset(&cache, 0, sizeof cache);
     memcpy(y0, y, sizeof y0);
     while (t < t_end) {
         double x[3][3], a1[3], a2[3], a3[3], c1[3], c2[3], u[3], v[3], w6[3], w4[3], err = 0.0;
@@ -248,7 +283,7 @@ static int integrate_piece(const SwimmerData *d, double t, double t_end, double 
         const int last = (t + h >= t_end);
         if (last) h = t_end - t;
         for (i = 0; i < 3; ++i)
-            if (body_velocity(d, t + c[i] * h, t0, y0, x[i]) != 0) return -1;
+            if (body_velocity(d, t + c[i] * h, t0, y0, x[i], &cache) != 0) return -1;
         for (i = 0; i < 3; ++i) {
             a1[i] = h * x[1][i];
             a2[i] = 1.2909944487358056 * h * (x[2][i] - x[0][i]); /* sqrt(15)/3 */
@@ -274,7 +309,9 @@ static int integrate_piece(const SwimmerData *d, double t, double t_end, double 
             t = last ? t_end : t + h;
         }
         /* a step shortened only to land on t_end does not shrink the controller's size */
-        h = (last && err <= 1.0 ? fmax(h, proposed) : h) * fmin(4.0, fmax(0.2, 0.9 * pow(err > 1e-30 ? err : 1e-30, -0.2)));
+        /* growth 0.9 err^(-1/5), clamped to [0.2, 4]: below err = (0.9/4)^5 it is 4, without pow */
+        h = (last && err <= 1.0 ? fmax(h, proposed) : h) *
+            (err < 5.7665e-4 ? 4.0 : fmin(4.0, fmax(0.2, 0.9 * pow(err, -0.2))));
         *h_next = h;
         if (h < 1e-14 * fmax(1.0, fabs(t_end)) || ++steps > 10000000) return -1;
     }
@@ -332,7 +369,7 @@ int swimmer_derivatives(const SwimmerData *d, double dx[SWIMMER_STATES])
     double r[2], rdot[2], xi[3];
     const double c = cos(d->state[4]), s = sin(d->state[4]);
     shape_at(d, d->time, d->state, r, rdot);
-    if (xi_of(d, r, rdot, xi) != 0) return -1;
+    if (xi_of(d, r, rdot, xi, NULL) != 0) return -1;
     dx[0] = rdot[0];
     dx[1] = rdot[1];
     dx[2] = c * xi[0] - s * xi[1];
@@ -369,7 +406,7 @@ int swimmer_outputs(const SwimmerData *d, double xi[3], double opt[3])
 {
     double beta[3];
     const int table = d->regime == 1 ? 0 : (d->added_mass == 1 ? 1 : 2);
-    int i, ok = xi_at(d, d->time, d->state, xi);
+    int i, ok = xi_at(d, d->time, d->state, xi, NULL);
     if (ok != 0) xi[0] = xi[1] = xi[2] = NAN;
     if (!swimmer_frame_table_matches(d, NULL, NULL, NULL) ||
         beta_table_eval(table, d->state[0], d->state[1], beta) != 0) {

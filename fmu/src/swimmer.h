@@ -6,6 +6,9 @@
 
 #include <stddef.h>
 
+#include "swimgeom_high_re.h"
+#include "swimgeom_low_re.h"
+
 typedef void (*swimmer_logger)(void *env, int is_error, const char *message);
 
 typedef struct {
@@ -21,6 +24,12 @@ typedef struct {
     double time;
     double state[5];
     double step_size; /* the integrator's step-size controller, carried between doSteps */
+    /* the regime's parameter-only coefficients, from swimmer_prepare (never taken from a
+     * restored FMU state: recomputed from the parameters) */
+    union {
+        swimgeom_low_re_coefficients low;
+        swimgeom_high_re_coefficients high;
+    } coefficients;
 } SwimmerData;
 
 /* The relative tolerance range of the integrator (as the Python model's TOLERANCE_RANGE) and
@@ -33,7 +42,9 @@ typedef struct {
 void swimmer_defaults(SwimmerData *d);
 /* Check every parameter; on failure log "<name> = <value>: <why>" and return -1. */
 int swimmer_validate(const SwimmerData *d, swimmer_logger log, void *env);
-/* Initial state from the start parameters (or the built-in gait at t = 0). */
+/* The connection's parameter-only coefficients for the current (validated) parameters. */
+void swimmer_prepare(SwimmerData *d);
+/* Coefficients prepared, initial state from the start parameters (or the built-in gait). */
 void swimmer_initialize(SwimmerData *d, double start_time);
 /* Advance to time + h, landing exactly on it. On error (non-finite input, singular shape,
  * step-size underflow) logs, leaves d unchanged and returns -1. */
