@@ -12,12 +12,15 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.ticker  # noqa: E402
 import numpy as np  # noqa: E402
 
 from swimgeom.derivation.parameters import canonical  # noqa: E402
 from swimgeom.files.write import write_atomic  # noqa: E402
 
 ROWS = ("x", "y", "θ")
+#: colour-bar ticks with two significant digits and a true minus sign, like the axes
+TICK_FORMAT = matplotlib.ticker.FuncFormatter(lambda v, _: f"{v:.2g}".replace("-", "−"))
 FIELD = {k: rf"$\vec{{A}}^{{{s}}}$" for k, s in zip(ROWS, ("x", "y", r"\theta"), strict=True)}
 STYLE = {
     "font.size": 9,
@@ -93,14 +96,35 @@ def shape_axes(ax, half_width: float, title: str | None = None) -> None:
         ax.set_title(title)
 
 
-def quiver_field(ax, alpha, field, stride: int) -> None:
-    """Arrows of one connection vector field (n, n, 2), normalised per panel."""
+def quiver_field(ax, alpha, field, stride: int, label: str | None = None):
+    """Arrows of one connection vector field (n, n, 2) every ``stride`` nodes, the longest one
+    spacing long, coloured by magnitude; with ``label``, a colour bar of the magnitude."""
     a1, a2 = np.meshgrid(alpha, alpha)
     s = (slice(None, None, stride), slice(None, None, stride))
     u, v = field[..., 0][s], field[..., 1][s]
-    ax.quiver(
-        a1[s], a2[s], u, v, np.hypot(u, v), cmap="viridis", angles="xy", pivot="mid", width=0.006
+    magnitude = np.hypot(u, v)
+    spacing = stride * float(alpha[1] - alpha[0])
+    scale = float(np.max(magnitude)) / (0.95 * spacing) or 1.0
+    q = ax.quiver(
+        a1[s],
+        a2[s],
+        u,
+        v,
+        magnitude,
+        cmap="viridis",
+        angles="xy",
+        scale_units="xy",
+        scale=scale,
+        pivot="mid",
+        width=0.008,
+        headwidth=3.5,
+        headlength=4,
+        headaxislength=3.5,
     )
+    if label:
+        cb = ax.figure.colorbar(q, ax=ax, shrink=0.8, format=TICK_FORMAT)
+        cb.set_label(label)
+    return q
 
 
 def height_map(ax, alpha, height, label: str, levels: int = 21, vmax: float | None = None):
@@ -110,6 +134,6 @@ def height_map(ax, alpha, height, label: str, levels: int = 21, vmax: float | No
         alpha, alpha, height, levels=np.linspace(-m, m, levels), cmap="RdBu_r", extend="both"
     )
     ax.contour(alpha, alpha, height, levels=[0.0], colors="k", linewidths=0.6)
-    cb = ax.figure.colorbar(cs, ax=ax, shrink=0.8, ticks=np.linspace(-m, m, 5), format="%.2g")
+    cb = ax.figure.colorbar(cs, ax=ax, shrink=0.8, ticks=np.linspace(-m, m, 5), format=TICK_FORMAT)
     cb.set_label(label)
     return cs

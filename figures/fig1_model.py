@@ -12,7 +12,7 @@ a1, a2 = shape["alpha"]
 links = np.array(shape["original"]["links"])
 L = shapes["half_length"]
 
-fig, axes = plt.subplots(1, 2, figsize=(8, 3.4))
+fig, axes = plt.subplots(1, 2, figsize=(8, 2.6), layout="constrained")
 for ax in axes:
     for i, (p, q) in enumerate(links):
         ax.plot(
@@ -67,25 +67,22 @@ for start, end, label in (((0, 0), (0.25, 0), "ξx"), ((0, 0), (0, 0.25), "ξy")
         )
     )
     ax.text(end[0], end[1], f" {label}", color="C2", va="center")
-ax.add_patch(
+ax.add_patch(  # θ is counter-clockwise positive: below the body that is left to right
     FancyArrowPatch(
-        (0.1, -0.06),
         (-0.1, -0.06),
-        connectionstyle="arc3,rad=-0.5",
+        (0.1, -0.06),
+        connectionstyle="arc3,rad=0.5",
         arrowstyle="-|>",
         mutation_scale=10,
         color="C2",
     )
 )
-ax.text(0, -0.15, "ξθ", color="C2", ha="center")
+ax.text(0, -0.15, "ξθ (counter-clockwise)", color="C2", ha="center", fontsize=8)
 for ax in axes:
     ax.set_xlim(-0.6, 0.6)
-    ax.set_ylim(-0.22, 0.4)
-fig.text(
-    0.5,
-    0.01,
+    ax.set_ylim(-0.19, 0.36)
+fig.supxlabel(
     f"shape drawn: α₁ = {a1:.2g}, α₂ = {a2:.2g} rad; total length 1, three equal links",
-    ha="center",
     fontsize=8,
 )
 save(fig, snakemake.output)

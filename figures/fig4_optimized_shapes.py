@@ -5,7 +5,7 @@ import numpy as np
 from swimgeom.figures.common import load_json, log_to, plt, regime_title, save
 
 log_to(snakemake)
-fig, axes = plt.subplots(2, 2, figsize=(8, 8))
+fig, axes = plt.subplots(2, 2, figsize=(9, 8), layout="constrained")
 for row, path in enumerate(snakemake.input.shapes):
     data = load_json(path)
     shapes = data["shapes"][1:]
@@ -26,17 +26,16 @@ for row, path in enumerate(snakemake.input.shapes):
             d = 0.45 * np.array([np.cos(t), np.sin(t)])
             ax.plot([c[0] - d[0], c[0] + d[0]], [c[1] - d[1], c[1] + d[1]], "--", color="C3", lw=1)
             ax.plot(*c, "o", color="C3", ms=3)
-            if col == 0:
-                ax.text(
-                    -0.62,
-                    off[1],
-                    f"α = ({s['alpha'][0]:+.2f}, {s['alpha'][1]:+.2f})",
-                    fontsize=7,
-                    va="center",
-                    ha="right",
-                )
+            ax.text(
+                -0.62,
+                off[1],
+                f"α = ({s['alpha'][0]:+.2f}, {s['alpha'][1]:+.2f})".replace("-", "−"),
+                fontsize=7,
+                va="center",
+                ha="right",
+            )
         ax.set_aspect("equal")
-        ax.set_xlim(-1.0 if col == 0 else -0.6, 0.6)
+        ax.set_xlim(-1.0, 0.6)
         ax.axis("off")
         ax.set_title(f"{frame} coordinates — {regime_title(data)}")
 fig.suptitle(

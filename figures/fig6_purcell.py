@@ -17,7 +17,10 @@ from swimgeom.figures.common import (
 
 log_to(snakemake)
 inp, par = snakemake.input, snakemake.params
-fig, axes = plt.subplots(1, 3, figsize=(14, 4.2))
+# sized for the paper's text width, so its text prints at about the body text's size
+fig, ((ax_a, ax_key), (ax_b, ax_c)) = plt.subplots(2, 2, figsize=(7.5, 6.6), layout="constrained")
+fig.get_layout_engine().set(w_pad=0.1, h_pad=0.1)
+axes = [ax_a, ax_b, ax_c]
 f = load(inp.fields[0])
 height_map(
     axes[0], f["alpha"], f["curl_optimized"][..., 0], "x height, optimized (body lengths rad⁻²)"
@@ -31,8 +34,8 @@ for a in par.squares:
 shape_axes(
     axes[0],
     float(f["alpha"][-1]),
-    f"(a) clockwise Purcell squares, a = {', '.join(f'{a:g}' for a in par.squares)} rad"
-    f" — {regime_title(f)}",
+    f"(a) clockwise Purcell squares, a = {', '.join(f'{a:g}' for a in par.squares)} rad\n"
+    f"{regime_title(f)}",
 )
 for ax, label, path, summary in zip(axes[1:], "bc", inp.sweeps, inp.summaries, strict=True):
     with open(path) as fh:
@@ -52,7 +55,8 @@ for ax, label, path, summary in zip(axes[1:], "bc", inp.sweeps, inp.summaries, s
     ax.plot(col["amplitude"], col["bvi_x_original"], "0.6", lw=1, label="BVI, original coordinates")
     ax.axhline(0, color="k", lw=0.5)
     ax.set_xlabel("Purcell amplitude a (rad)")
-    ax.set_ylabel("net x displacement per cycle (body lengths)")
+    ax.set_ylabel("Δx per cycle (body lengths)")
     ax.set_title(f"({label}) {regime_title(load_json(summary))}")
-    ax.legend(fontsize=7)
+ax_key.axis("off")
+ax_key.legend(*axes[1].get_legend_handles_labels(), loc="center", fontsize=8.5, frameon=False)
 save(fig, snakemake.output)

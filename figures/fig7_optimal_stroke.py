@@ -19,8 +19,8 @@ log_to(snakemake)
 f = load(snakemake.input.fields)
 opt = load_json(snakemake.input.strokes)
 alpha, w = f["alpha"], float(f["alpha"][-1])
-fig, axes = plt.subplots(1, 2, figsize=(11, 4.6))
-quiver_field(axes[0], alpha, f["fields_optimized"][..., 0, :], max(1, len(alpha) // 20))
+fig, axes = plt.subplots(1, 2, figsize=(9.5, 4.6), layout="constrained")
+quiver_field(axes[0], alpha, f["fields_optimized"][..., 0, :], max(1, len(alpha) // 16))
 shape_axes(axes[0], w, f"(a) on {FIELD['x']} (optimized coordinates)")
 height_map(axes[1], alpha, f["curl_optimized"][..., 0], "x height, optimized (body lengths rad⁻²)")
 axes[1].contour(alpha, alpha, f["curl_optimized"][..., 0], levels=12, colors="0.3", linewidths=0.4)
@@ -44,8 +44,17 @@ for ax in axes:
         )
         ax.annotate("", xy=s[8], xytext=s[0], arrowprops={"arrowstyle": "-|>", "color": color})
     lim = opt["joint_limit"]
-    ax.plot([-lim, lim, lim, -lim, -lim], [-lim, -lim, lim, lim, -lim], ":", color="C2", lw=0.8)
-axes[1].legend(fontsize=7, loc="lower left")
+    ax.plot(
+        [-lim, lim, lim, -lim, -lim],
+        [-lim, -lim, lim, lim, -lim],
+        ":",
+        color="C2",
+        lw=0.8,
+        label=f"joint limit |α₁|, |α₂| ≤ {lim:g} rad",
+    )
+fig.legend(
+    *axes[1].get_legend_handles_labels(), loc="outside lower center", ncols=3, fontsize=8
+)
 fig.suptitle(
     f"Optimal strokes — {regime_title(opt)}; best circle d/S = "
     f"{opt['comparison']['best_circle']['efficiency']:.4f}, best Purcell square "

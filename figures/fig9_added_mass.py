@@ -13,7 +13,10 @@ from swimgeom.figures.common import (
 
 log_to(snakemake)
 paper, pf = (load(p) for p in snakemake.input.fields)
-fig, axes = plt.subplots(1, 3, figsize=(14, 4.2))
+# sized for the paper's text width, so its text prints at about the body text's size
+fig, axes = plt.subplots(2, 2, figsize=(7.5, 6.8), layout="constrained")
+fig.get_layout_engine().set(w_pad=0.1, h_pad=0.08)
+axes = axes.ravel()
 w = float(paper["alpha"][-1])
 common = float(
     max(abs(paper["curl_original"][..., 2]).max(), abs(pf["curl_original"][..., 2]).max())
@@ -25,7 +28,7 @@ height_map(
     "curl " + FIELD["θ"] + " (rad⁻¹)",
     vmax=common,
 )
-shape_axes(axes[0], w, "(a) printed M_θ = ρ(a²−b²)² (paper, eq. 15)")
+shape_axes(axes[0], w, "(a) $M_\\theta$ as printed (eq. 15)")
 height_map(
     axes[1],
     pf["alpha"],
@@ -33,13 +36,25 @@ height_map(
     "curl " + FIELD["θ"] + " (rad⁻¹)",
     vmax=common,
 )
-shape_axes(axes[1], w, "(b) potential flow M_θ = ρπ(a²−b²)²/8")
+shape_axes(axes[1], w, "(b) $M_\\theta$ of potential flow")
 height_map(
     axes[2],
     pf["alpha"],
     pf["curl_original"][..., 2] - paper["curl_original"][..., 2],
-    "difference (b) − (a) (rad⁻¹)",
+    "(b) − (a) (rad⁻¹)",
 )
-shape_axes(axes[2], w, "(c) difference (own colour scale)")
-fig.suptitle(f"Rotational added mass and the θ height function — {regime_title(paper)}")
+shape_axes(axes[2], w, "(c) (b) − (a), own colour scale")
+axes[3].axis("off")
+axes[3].text(
+    0.05,
+    0.5,
+    "θ height function (curl of the θ connection\nfield, original coordinates) with the\n"
+    "rotational added mass\n\n"
+    "(a) as printed: $M_\\theta = \\rho\\,(a^2-b^2)^2$\n"
+    "(b) potential flow: $M_\\theta = \\rho\\pi\\,(a^2-b^2)^2/8$\n\n"
+    f"links at the fluid density;\n{regime_title(paper)}",
+    va="center",
+    fontsize=8.5,
+)
+fig.suptitle("Rotational added mass and the θ height function")
 save(fig, snakemake.output)
