@@ -10,6 +10,9 @@ min_version("9.0")
 configfile: "config/config.yaml"
 
 
+report: "workflow/report.rst"
+
+
 # the whole configuration, before any job: one line naming the key, value and allowed range
 try:
     check(config, Path("config/schema.yaml"), [Path(f) for f in workflow.configfiles])

@@ -21,15 +21,17 @@
   if m == 1 { $10^(#e)$ } else { $#m times 10^(#e)$ }
 }
 
-#let fig(name, caption) = figure(
-  image("/results/figures/" + name + ".png", width: 100%),
-  caption: [#caption #text(size: 8pt, fill: gray.darken(30%))[(script `figures/` #raw(name + ".py"), config `config/config.yaml`)]],
+// figures float to the top or bottom of a page, so a large one leaves no half-empty page
+#let fig(name, caption, width: 100%) = figure(
+  image("/results/figures/" + name + ".png", width: width),
+  placement: auto,
+  caption: [#caption #text(size: 8pt, fill: gray.darken(30%))[(script #raw("figures/" + name + ".py"), config `config/config.yaml`)]],
 )
 
 #align(center)[
   #text(size: 15pt, weight: "bold")[Connection vector fields and optimized coordinates for three-link swimmers at low and high Reynolds numbers: a reproduction]
   #v(0.4em)
-  after R. L. Hatton and H. Choset · rebuilt end to end by the `swimgeom` workflow
+  after R. L. Hatton and H. Choset @hatton2010connection · rebuilt end to end by the `swimgeom` workflow
 ]
 
 #block(inset: (x: 1.5em))[
@@ -107,10 +109,11 @@ orientation of #r(low.coordinates_check.rms_mean_orientation) rad (@fig4, @fig5)
 
 = Purcell's stroke
 
-Clockwise squares $(a, a) -> (a, -a) -> (-a, -a) -> (-a, a)$ were integrated exactly on
+Purcell's stroke @purcell1977life moves one joint at a time: clockwise squares $(a, a) -> (a, -a) -> (-a, -a) -> (-a, a)$ were integrated exactly on
 $S E(2)$ (Magnus integrator, tolerance #sci(low.tolerance) body lengths). At low Re the forward displacement peaks at
 $a = #r(low.peak_amplitude)$ rad (#r(low.peak_dx, d: 4) body lengths per cycle) and reverses
-sign at $a approx #r(low.sign_reversal_amplitude)$ rad, as Becker et al. found; at high Re
+sign at $a approx #r(low.sign_reversal_amplitude)$ rad, as Becker et al. found
+@becker2003self; at high Re
 the peak is at $a = #r(high.peak_amplitude)$ rad (#r(high.peak_dx, d: 4) body lengths) and the
 reversal at $a approx #r(high.sign_reversal_amplitude)$ rad. For $a <= 1$ rad the BVI in
 optimized coordinates is within #pct(low.max_rel_error_bvi_optimized) (low Re) and
@@ -123,8 +126,8 @@ estimate in original coordinates is within #pct(low.max_rel_error_cbvi_original)
 
 = Optimal strokes
 
-The paper explains Tam and Hosoi's low-Re optimum and Kanso's high-Re ellipses with the height
-functions but computes no optimum; we do. Let $d = |(Delta x, Delta y)|$ be the net translation
+The paper explains Tam and Hosoi's low-Re optimum @tam2007optimal and Kanso's high-Re ellipses
+@kanso2005locomotion with the height functions but computes no optimum; we do. Let $d = |(Delta x, Delta y)|$ be the net translation
 per cycle: for a stroke without net rotation it does not depend on where on the loop the cycle
 starts, while $Delta x$ and $Delta y$ in the start frame rotate with that phase. A stroke executed at constant metric speed has power $P = (S slash T)^2$ and speed
 $U = d slash T$, where $S = integral.cont sqrt(dot(r)^T M dot(r)) dif t$ is the path length in
@@ -132,7 +135,7 @@ the dissipated-power (low Re) or kinetic-energy (high Re) metric $M$ from the de
 fixed power $U = sqrt(P) d slash S$, and the towed-swimmer efficiency is $c_"tow" (d slash S)^2$,
 so both are maximised by maximising $d slash S$. Strokes are Fourier series of order
 #S.low_re.order\; $d$ is estimated by $Delta x$ from the optimized total height function, the
-gradient is the Ramasamy–Hatton variational one, and every optimum is re-integrated exactly on
+gradient is the Ramasamy–Hatton variational one @ramasamy2019geometry, and every optimum is re-integrated exactly on
 $S E(2)$.
 
 #let so = S.low_re
@@ -157,7 +160,7 @@ axis, along the diagonal well, though it is only mildly elongated (aspect ratio
 cost, a rounder, shorter path beats following the well to its ends (@fig8).
 
 #fig("fig7_optimal_stroke", [Optimal low-Re strokes.]) <fig7>
-#fig("fig8_high_re_optimal", [High-Re optimal stroke and best ellipse.]) <fig8>
+#fig("fig8_high_re_optimal", [High-Re optimal stroke and best ellipse.], width: 62%) <fig8>
 
 = Rotational added mass
 
@@ -174,7 +177,7 @@ $rho (a^2 - b^2)^2$, the peak of $|"curl" arrow(A)^theta|$ changes from
 
 - Eq. 6: the terms printed as $L dot(xi)_theta$ are $L xi_theta$ (a velocity, not an
   acceleration).
-- Eq. 9: the moment row of link 1's force map is $[+L sin alpha_1, -L (1 + cos alpha_1), 1]$,
+- Eq. 9: the moment row of the force map of link 1 is $[+L sin alpha_1, -L (1 + cos alpha_1), 1]$,
   the transpose of the velocity Jacobian of eq. 6; the printed first entry has the wrong sign.
   We derive every force map as $J_i^T$ rather than copying printed matrices.
 - Eq. 15: the rotational added mass of an ellipse in potential flow is
@@ -187,3 +190,5 @@ Everything above was produced by `snakemake --cores all` from a clean clone: the
 (SymPy, cached), C code generation, coordinate optimization, the Purcell sweep, the figures
 and this document. `results/MANIFEST.sha256` lists checksums of every figure, table, the
 generated code, the FMUs and this PDF.
+
+#bibliography("references.bib", title: "References", style: "ieee")

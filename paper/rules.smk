@@ -36,6 +36,7 @@ rule numbers:
 rule paper:
     input:
         source="paper/paper.typ",
+        bibliography="paper/references.bib",
         numbers="results/paper/numbers.json",
         figures=expand("results/figures/{fig}.png", fig=FIGURES),
     output:

@@ -88,6 +88,7 @@ def test_report_has_every_figure_and_clean_captions(clean_run):
     log = result.stdout + result.stderr
     assert "ERROR/" not in log and "WARNING/" not in log, log[-2000:]  # docutils caption problems
     html = (repo / "results/report.html").read_text(errors="replace")
+    assert "in the order data flows through them" in html  # the landing page describes it
     for fig in ("fig1_model", "fig7_optimal_stroke", "fig9_added_mass"):
         assert f"{fig}.png" in html
 
