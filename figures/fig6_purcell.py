@@ -53,10 +53,15 @@ for ax, label, path, summary in zip(axes[1:], "bc", inp.sweeps, inp.summaries, s
         label="Lie-bracket estimate, original coordinates",
     )
     ax.plot(col["amplitude"], col["bvi_x_original"], "0.6", lw=1, label="BVI, original coordinates")
+    exact = load_json(summary)
+    if exact["peak_amplitude"] is not None:
+        ax.plot(exact["peak_amplitude"], exact["peak_dx"], "k*", ms=9, label="exact peak")
+    if exact["sign_reversal_amplitude"] is not None:
+        ax.plot(exact["sign_reversal_amplitude"], 0.0, "ko", mfc="w", ms=6, label="exact reversal")
     ax.axhline(0, color="k", lw=0.5)
     ax.set_xlabel("Purcell amplitude a (rad)")
     ax.set_ylabel("Δx per cycle (body lengths)")
-    ax.set_title(f"({label}) {regime_title(load_json(summary))}")
+    ax.set_title(f"({label}) {regime_title(exact)}")
 ax_key.axis("off")
 ax_key.legend(*axes[1].get_legend_handles_labels(), loc="center", fontsize=8.5, frameon=False)
 save(fig, snakemake.output)

@@ -23,7 +23,7 @@ from swimgeom.derivation.numeric import numeric_swimmer
 from swimgeom.derivation.parameters import canonical, resolve
 from swimgeom.files.write import json_text, write_atomic, write_json
 
-from . import estimates, gait, se2, strokes
+from . import estimates, gait, purcell, se2, strokes
 from .coordinates import OptimizedCoordinates, optimize
 from .fields import Grid, original
 
@@ -228,15 +228,10 @@ def purcell_row(
 
 
 def summarize(rows: list[dict], accuracy_limit: float = 1.0) -> dict:
-    """Peak forward amplitude, first sign reversal, and BVI errors for amplitudes ≤ limit."""
+    """BVI errors for amplitudes ≤ limit, and the sampled peak (the exact peak and reversal
+    come from :func:`swimgeom.model.purcell.exact_summary`)."""
     a = np.array([r["amplitude"] for r in rows])
     dx = np.array([r["dx"] for r in rows])
-    peak = int(np.argmax(dx))
-    reversal = None
-    for i in range(peak, len(rows) - 1):
-        if dx[i] > 0 >= dx[i + 1]:
-            reversal = float(a[i] - dx[i] * (a[i + 1] - a[i]) / (dx[i + 1] - dx[i]))
-            break
     small = (a > 0) & (a <= accuracy_limit + 1e-12)
 
     def max_rel(col: str):
@@ -246,9 +241,7 @@ def summarize(rows: list[dict], accuracy_limit: float = 1.0) -> dict:
         return float(np.max(np.abs(est - dx[small]) / np.abs(dx[small])))
 
     return {
-        "peak_amplitude": float(a[peak]),
-        "peak_dx": float(dx[peak]),
-        "sign_reversal_amplitude": reversal,
+        "sampled_peak_amplitude": float(a[int(np.argmax(dx))]),
         "accuracy_amplitude_limit": accuracy_limit,
         "max_rel_error_bvi_optimized": max_rel("bvi_x_optimized"),
         "max_rel_error_bvi_original": max_rel("bvi_x_original"),
@@ -278,7 +271,25 @@ def run_sweep(
     w.writeheader()
     for r in rows:
         w.writerow({k: repr(float(v)) for k, v in r.items()})
-    summary = {"regime": regime, "parameters": params, "tolerance": tol, **summarize(rows)}
+    exact = purcell.exact_summary(
+        numeric,
+        coords,
+        [r["amplitude"] for r in rows],
+        [r["dx"] for r in rows],
+        [r["bvi_x_optimized"] for r in rows],
+        length,
+    )
+    progress(
+        f"{regime}: exact peak a = {exact['peak_amplitude']} (±{exact['peak_amplitude_accuracy']}"
+        f"), reversal a = {exact['sign_reversal_amplitude']}"
+    )
+    summary = {
+        "regime": regime,
+        "parameters": params,
+        "tolerance": tol,
+        **summarize(rows),
+        **exact,
+    }
     summary_text = json_text(summary)
     write_atomic(out, table.getvalue())
     write_atomic(summary_out, summary_text)

@@ -110,12 +110,23 @@ orientation of #r(low.coordinates_check.rms_mean_orientation) rad (@fig4, @fig5)
 = Purcell's stroke
 
 Purcell's stroke @purcell1977life moves one joint at a time: clockwise squares $(a, a) -> (a, -a) -> (-a, -a) -> (-a, a)$ were integrated exactly on
-$S E(2)$ (Magnus integrator, tolerance #sci(low.tolerance) body lengths). At low Re the forward displacement peaks at
-$a = #r(low.peak_amplitude)$ rad (#r(low.peak_dx, d: 4) body lengths per cycle) and reverses
-sign at $a approx #r(low.sign_reversal_amplitude)$ rad, as Becker et al. found
-@becker2003self; at high Re
-the peak is at $a = #r(high.peak_amplitude)$ rad (#r(high.peak_dx, d: 4) body lengths) and the
-reversal at $a approx #r(high.sign_reversal_amplitude)$ rad. For $a <= 1$ rad the BVI in
+$S E(2)$ (Magnus integrator, tolerance #sci(low.tolerance) body lengths). At low Re the forward
+displacement peaks at $a = #r(low.peak_amplitude, d: 6)$ rad (#r(low.peak_dx, d: 6) body
+lengths per cycle) and reverses sign at $a = #r(low.sign_reversal_amplitude, d: 6)$ rad, as
+Becker et al. found @becker2003self; at high Re the peak is at
+$a = #r(high.peak_amplitude, d: 6)$ rad (#r(high.peak_dx, d: 6) body lengths) and the reversal
+at $a = #r(high.sign_reversal_amplitude, d: 6)$ rad. These are not read off the sampled curve
+(whose best sample, at $a = #low.sampled_peak_amplitude$ and #high.sampled_peak_amplitude rad,
+is a grid point): the peak is the root of $dif Delta x slash dif a$, which the variational
+equations of the gait integration give with the exact $partial A slash partial alpha$, and the
+reversal the root of $Delta x$, both by Brent's method on integrals converged to
+#sci(low.exact_tolerance), and each amplitude is accurate to
+#sci(calc.max(low.peak_amplitude_accuracy, low.sign_reversal_amplitude_accuracy, high.peak_amplitude_accuracy, high.sign_reversal_amplitude_accuracy)) rad
+(measured: the change under a 100× tighter tolerance, plus the bracket). The optimized-coordinate
+BVI has its own peak at $a = #r(low.bvi_optimized_peak_amplitude, d: 6)$ rad and zero at
+$a = #r(low.bvi_optimized_zero_amplitude, d: 6)$ rad at low Re
+(#r(high.bvi_optimized_peak_amplitude, d: 6) and #r(high.bvi_optimized_zero_amplitude, d: 6) rad at high Re).
+For $a <= 1$ rad the BVI in
 optimized coordinates is within #pct(low.max_rel_error_bvi_optimized) (low Re) and
 #pct(high.max_rel_error_bvi_optimized) (high Re) of the true displacement; the Lie-bracket
 estimate in original coordinates is within #pct(low.max_rel_error_cbvi_original) and
@@ -169,7 +180,7 @@ $rho (a^2 - b^2)^2$, the peak of $|"curl" arrow(A)^theta|$ changes from
 #r(N.added_mass.max_abs_theta_height_paper) to
 #r(N.added_mass.max_abs_theta_height_potential_flow) (largest pointwise difference
 #r(N.added_mass.max_abs_difference)); the Purcell peak moves from #r(high.peak_dx, d: 4) to
-#r(pf.peak_dx, d: 4) body lengths per cycle at $a = #r(pf.peak_amplitude)$ rad (@fig9).
+#r(pf.peak_dx, d: 4) body lengths per cycle at $a = #r(pf.peak_amplitude, d: 6)$ rad (@fig9).
 
 #fig("fig9_added_mass", [Printed versus potential-flow rotational added mass.]) <fig9>
 

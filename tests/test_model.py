@@ -219,6 +219,5 @@ def test_paper_claims_low_re(models, coords):
     s = analysis.summarize(rows)
     assert s["max_rel_error_bvi_optimized"] < 0.02  # paper §6.1: essentially exact to 1 rad
     assert s["max_rel_error_bvi_original"] > 0.5  # the original-coordinate BVI is far off
-    assert 1.0 < s["peak_amplitude"] < 1.75
-    assert s["sign_reversal_amplitude"] is not None and 1.8 < s["sign_reversal_amplitude"] < 2.25
+    assert 1.0 < s["sampled_peak_amplitude"] < 1.75  # exact peak and reversal: test_purcell
     assert rows[-1]["dx"] < 0 < rows[0]["dx"]

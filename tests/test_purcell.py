@@ -1,0 +1,91 @@
+"""The Purcell sweep's exact peak and reversal (issue 16): independent checks of Δx(a), its
+sensitivity, and the roots the summary and the paper quote."""
+
+import numpy as np
+import pytest
+
+from swimgeom.model import gait, purcell, strokes
+from swimgeom.model.coordinates import optimize
+from swimgeom.model.fields import Grid
+
+
+@pytest.fixture(scope="module")
+def swimmers(models):
+    return {
+        regime: (models[regime], optimize(models[regime], Grid(31)))
+        for regime in ("low_re", "high_re")
+    }
+
+
+def sweep(numeric, coords, amplitudes):
+    dx = [purcell.displacement(numeric, a, 1.0)[0] for a in amplitudes]
+    bvi = [purcell.bvi(coords, numeric, a, 1.0)[0] if a > 0 else 0.0 for a in amplitudes]
+    return dx, bvi
+
+
+@pytest.mark.parametrize("regime", ["low_re", "high_re"])
+@pytest.mark.parametrize("a", [0.4, 1.3, 2.1])
+def test_displacement_and_bvi_match_the_magnus_integrator(swimmers, regime, a):
+    """Chebyshev quadrature of the nested integrals vs the SE(2) Magnus integrator."""
+    numeric, coords = swimmers[regime]
+    stroke = strokes.purcell_square(a)
+    true = gait.integrate(gait.original_frame(numeric), stroke, tol=1e-13)
+    opt = gait.integrate(coords.body_velocity(numeric), stroke, tol=1e-13)
+    dx = purcell.displacement(numeric, a, 1.0)[0]
+    assert dx == pytest.approx(true.displacement[0], abs=1e-12)
+    assert purcell.bvi(coords, numeric, a, 1.0)[0] == pytest.approx(opt.bvi[0], abs=1e-12)
+
+
+@pytest.mark.parametrize("regime", ["low_re", "high_re"])
+def test_sensitivities_are_the_derivatives(swimmers, regime):
+    """dΔx/da from the variational equations (exact ∂A) and dBVI/da from Stokes' rim
+    integral, against central differences of the values (error O(h²) ≈ 1e-10)."""
+    numeric, coords = swimmers[regime]
+    h = 1e-5
+    for a in (0.7, 1.6):
+        for f in (
+            lambda x: purcell.displacement(numeric, x, 1.0),
+            lambda x: purcell.bvi(coords, numeric, x, 1.0),
+        ):
+            fd = (f(a + h)[0] - f(a - h)[0]) / (2 * h)
+            assert f(a)[1] == pytest.approx(fd, abs=1e-9)
+
+
+@pytest.mark.parametrize("regime", ["low_re", "high_re"])
+def test_exact_roots(swimmers, regime):
+    numeric, coords = swimmers[regime]
+    coarse = np.arange(0.0, 2.25 + 1e-9, 0.125)
+    fine = np.arange(0.0, 2.25 + 1e-9, 0.0625)
+    results = []
+    for amplitudes in (coarse, fine):
+        dx, bvi = sweep(numeric, coords, amplitudes)
+        results.append(purcell.exact_summary(numeric, coords, amplitudes, dx, bvi, 1.0))
+    s, refined = results
+    dx, _ = sweep(numeric, coords, coarse)
+    i = int(np.argmax(dx))
+    # the exact peak lies between the samples either side of the sampled one and beats all
+    assert coarse[i - 1] < s["peak_amplitude"] < coarse[i + 1]
+    assert s["peak_dx"] >= max(dx)
+    slope_at_peak = purcell.displacement(numeric, s["peak_amplitude"], 1.0)[1]
+    assert slope_at_peak == pytest.approx(0, abs=1e-11)
+    # Δx vanishes at the reported reversal
+    assert abs(purcell.displacement(numeric, s["sign_reversal_amplitude"], 1.0)[0]) < 1e-9
+    assert abs(purcell.bvi(coords, numeric, s["bvi_optimized_zero_amplitude"], 1.0)[0]) < 1e-9
+    # refining the sampling moves nothing beyond the stated accuracy
+    for key in (
+        "peak_amplitude",
+        "sign_reversal_amplitude",
+        "bvi_optimized_peak_amplitude",
+        "bvi_optimized_zero_amplitude",
+    ):
+        accuracy = s[key + "_accuracy"]
+        assert 0 < accuracy < 1e-8
+        assert abs(s[key] - refined[key]) <= accuracy + refined[key + "_accuracy"], key
+
+
+def test_no_bracket_gives_none(swimmers):
+    numeric, coords = swimmers["low_re"]
+    amplitudes = np.array([0.0, 0.5, 1.0])  # rising throughout: no peak, no reversal
+    dx, bvi = sweep(numeric, coords, amplitudes)
+    s = purcell.exact_summary(numeric, coords, amplitudes, dx, bvi, 1.0)
+    assert s["peak_amplitude"] is None and s["sign_reversal_amplitude"] is None
