@@ -45,31 +45,50 @@ def test_c_matches_sympy(tmp_path, regime, options):
         check=True,
     )
     so = ctypes.CDLL(str(lib))
-    values = d.parameter_values(**options)
     params = list(d.free_parameters)
 
     class P(ctypes.Structure):
         _fields_ = [(s.name, ctypes.c_double) for s in params]
 
-    p = P(*[float(values[s]) for s in params])
     fn = getattr(so, f"{prefix}_geometry")
     fn.restype = ctypes.c_int
-    a_sym = d.local_connection.xreplace(values)
-    m_sym = d.metric.xreplace(values)
+    rng = np.random.default_rng(3)
     a1s, a2s = d.shape
-    for a1, a2 in np.random.default_rng(3).uniform(-3, 3, size=(5, 2)):
-        A, dA, M, dM = (
-            (ctypes.c_double * 6)(),
-            (ctypes.c_double * 12)(),
-            (ctypes.c_double * 4)(),
-            (ctypes.c_double * 8)(),
-        )
-        assert fn(ctypes.byref(p), ctypes.c_double(a1), ctypes.c_double(a2), A, dA, M, dM) == 0
-        at = {a1s: sp.Float(a1, 30), a2s: sp.Float(a2, 30)}
-        ref = np.array(a_sym.evalf(30, subs=at), dtype=float)
-        np.testing.assert_allclose(np.array(A).reshape(3, 2), ref, atol=1e-12)
-        np.testing.assert_allclose(
-            np.array(M).reshape(2, 2), np.array(m_sym.evalf(30, subs=at), dtype=float), atol=1e-12
-        )
-        dref = np.array(a_sym.diff(a1s).evalf(30, subs=at), dtype=float)
-        np.testing.assert_allclose(np.array(dA[:6]).reshape(3, 2), dref, atol=1e-11)
+    for trial in range(3):  # the defaults, then random values of every parameter symbol
+        values = d.parameter_values(**options)
+        if trial:
+            values = {
+                s: sp.Float(sp.N(v, 30) * rng.uniform(0.5, 2.0), 30) for s, v in values.items()
+            }
+        p = P(*[float(values[s]) for s in params])
+        a_sym = d.local_connection.xreplace(values)
+        m_sym = d.metric.xreplace(values)
+        expected = {
+            "A": a_sym,
+            "dA1": a_sym.diff(a1s),
+            "dA2": a_sym.diff(a2s),
+            "M": m_sym,
+            "dM1": m_sym.diff(a1s),
+            "dM2": m_sym.diff(a2s),
+        }
+        for a1, a2 in rng.uniform(-3, 3, size=(3, 2)):
+            A, dA, M, dM = (
+                (ctypes.c_double * 6)(),
+                (ctypes.c_double * 12)(),
+                (ctypes.c_double * 4)(),
+                (ctypes.c_double * 8)(),
+            )
+            assert fn(ctypes.byref(p), ctypes.c_double(a1), ctypes.c_double(a2), A, dA, M, dM) == 0
+            got = {
+                "A": np.array(A).reshape(3, 2),
+                "dA1": np.array(dA[:6]).reshape(3, 2),
+                "dA2": np.array(dA[6:]).reshape(3, 2),
+                "M": np.array(M).reshape(2, 2),
+                "dM1": np.array(dM[:4]).reshape(2, 2),
+                "dM2": np.array(dM[4:]).reshape(2, 2),
+            }
+            at = {a1s: sp.Float(a1, 30), a2s: sp.Float(a2, 30)}
+            for name, expr in expected.items():
+                ref = np.array(expr.evalf(30, subs=at), dtype=float)
+                scale = max(1.0, float(np.max(np.abs(ref))))
+                np.testing.assert_allclose(got[name], ref, atol=1e-11 * scale, err_msg=name)

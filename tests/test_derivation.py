@@ -27,8 +27,12 @@ def test_low_re_origin_exact():
     )
 
 
-def independent_omega(regime, a1, a2, length=1.0, r=2.0, k=2.0, aspect=10.0, rho=1.0, kappa=1.0):
-    """Numeric Ω = Σ JᵀTJ from link geometry written out by hand (paper eqs. 6–8 with L ξθ)."""
+def independent_omega(
+    regime, a1, a2, length=1.0, r=2.0, k=2.0, aspect=10.0, rho=1.0, kappa=1.0, rho_b=None
+):
+    """Numeric Ω = Σ JᵀTJ from link geometry written out by hand (paper eqs. 6–8 with L ξθ);
+    links at density ``rho_b`` (default: the fluid's ``rho``)."""
+    rho_b = rho if rho_b is None else rho_b
     L = length / 6
     c1, s1, c2, s2 = np.cos(a1), np.sin(a1), np.cos(a2), np.sin(a2)
     j1 = np.array([[c1, -s1, L * s1, 0, 0], [s1, c1, -(1 + c1) * L, L, 0], [0, 0, 1, -1, 0]])
@@ -38,7 +42,7 @@ def independent_omega(regime, a1, a2, length=1.0, r=2.0, k=2.0, aspect=10.0, rho
         t = np.diag([k * L, r * k * L, r * k * L**3 / 3])
     else:
         a, b = L, L / aspect
-        m = rho * np.pi * a * b
+        m = rho_b * np.pi * a * b
         t = np.diag(
             [
                 m + rho * np.pi * b**2,
@@ -70,6 +74,68 @@ def test_symbolic_matches_independent_numeric(models, name, regime, kw):
             independent_connection(regime, a1, a2, **kw),
             atol=1e-12,
         )
+
+
+def random_parameters(regime: str, rng) -> tuple[dict, dict]:
+    """(user parameters, the matching keyword arguments of independent_omega)."""
+    length = float(rng.uniform(0.2, 5.0))
+    if regime == "low_re":
+        r, c = float(rng.uniform(1.2, 6.0)), float(rng.uniform(0.3, 3.0))
+        return (
+            {"length": length, "drag_ratio": r, "drag_coefficient": c},
+            {"length": length, "r": r, "k": 2 * c},
+        )
+    aspect, rho, rho_b = (float(v) for v in rng.uniform([2, 0.3, 0.3], [20, 3, 3]))
+    mass = str(rng.choice(["paper", "potential_flow"]))
+    kappa = 1.0 if mass == "paper" else np.pi / 8
+    params = {"length": length, "aspect_ratio": aspect, "fluid_density": rho}
+    params.update(body_density=rho_b, added_mass=mass)
+    return params, {"length": length, "aspect": aspect, "rho": rho, "rho_b": rho_b, "kappa": kappa}
+
+
+def independent_geometry(regime, a1, a2, h=1e-6, **kw):
+    """A, M and their α-derivatives (central differences, error ~1e-10) from the hand-written Ω."""
+
+    def am(x, y):
+        omega = independent_omega(regime, x, y, **kw)
+        a = np.linalg.solve(omega[:3, :3], omega[:3, 3:])
+        return a, omega[3:, 3:] - omega[3:, :3] @ a
+
+    a, m = am(a1, a2)
+    da = [(am(a1 + h, a2)[0] - am(a1 - h, a2)[0]) / (2 * h)]
+    da.append((am(a1, a2 + h)[0] - am(a1, a2 - h)[0]) / (2 * h))
+    dm = [(am(a1 + h, a2)[1] - am(a1 - h, a2)[1]) / (2 * h)]
+    dm.append((am(a1, a2 + h)[1] - am(a1, a2 - h)[1]) / (2 * h))
+    return a, np.stack(da), m, np.stack(dm)
+
+
+@pytest.mark.parametrize("regime", ["low_re", "high_re"])
+def test_every_array_at_random_parameters(regime):
+    """A, ∂A/∂α1, ∂A/∂α2, M, ∂M/∂α1, ∂M/∂α2 of the generated numpy code at random shapes and
+    random parameters (densities other than 1, ρ ≠ ρ_b, drag coefficient ≠ 1, both added
+    masses) against the hand-written assembly: swapping ρ and ρ_b, or any sign in ∂M, fails."""
+    from swimgeom.derivation.numeric import numeric_swimmer
+
+    rng = np.random.default_rng(11)
+    for _ in range(4):
+        params, kw = random_parameters(regime, rng)
+        g_all = numeric_swimmer(regime, **params).geometry(*SHAPES[:3].T)
+        for i, (a1, a2) in enumerate(SHAPES[:3]):
+            a, da, m, dm = independent_geometry(regime, a1, a2, **kw)
+            scale = np.max(np.abs(m))
+            np.testing.assert_allclose(g_all.A[i], a, atol=1e-12)
+            np.testing.assert_allclose(g_all.dA[i], da, atol=1e-8)
+            np.testing.assert_allclose(g_all.M[i], m, atol=1e-12 * scale)
+            np.testing.assert_allclose(g_all.dM[i], dm, atol=1e-7 * scale)
+
+
+def test_densities_are_not_interchangeable():
+    """ρ_b ≠ ρ changes the connection: a swap would be caught by the test above."""
+    from swimgeom.derivation.numeric import numeric_swimmer
+
+    one = numeric_swimmer("high_re", fluid_density=2.0, body_density=0.5).connection(0.4, 0.9)
+    two = numeric_swimmer("high_re", fluid_density=0.5, body_density=2.0).connection(0.4, 0.9)
+    assert np.max(np.abs(one - two)) > 1e-3
 
 
 @pytest.mark.parametrize("regime", ["low_re", "high_re"])

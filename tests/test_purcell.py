@@ -51,6 +51,7 @@ def test_sensitivities_are_the_derivatives(swimmers, regime):
             assert f(a)[1] == pytest.approx(fd, abs=1e-9)
 
 
+@pytest.mark.slow  # two sweeps and eight root searches per regime: about 15 s each
 @pytest.mark.parametrize("regime", ["low_re", "high_re"])
 def test_exact_roots(swimmers, regime):
     numeric, coords = swimmers[regime]
