@@ -715,3 +715,152 @@ def test_fmu_parameter_spans_are_the_python_ones(built, capfd):
         s.exitInitializationMode()
     assert "length = 1e+70: must be in [1e-60, 1e+60]" in capfd.readouterr().out
     s.freeInstance()
+
+
+class _Shifted:
+    """A unit-period stroke started at phase ``s0`` (the FMU's gaits run on absolute time)."""
+
+    def __init__(self, stroke, s0: float):
+        self.stroke, self.s0 = stroke, s0 % 1.0
+        cuts = (np.asarray(stroke.breaks) - self.s0) % 1.0
+        self.breaks = np.unique(np.concatenate([[0.0, 1.0], cuts]))
+
+    def position(self, t):
+        return self.stroke.position((np.asarray(t) + self.s0) % 1.0)
+
+    def velocity(self, t):
+        return self.stroke.velocity((np.asarray(t) + self.s0) % 1.0)
+
+
+class _Line:
+    """External inputs: the shape moves at constant rates from its start for one time unit."""
+
+    breaks = np.array([0.0, 1.0])
+
+    def __init__(self, start, rates):
+        self.start, self.rates = np.asarray(start, float), np.asarray(rates, float)
+
+    def position(self, t):
+        return self.start + np.asarray(t)[..., None] * self.rates
+
+    def velocity(self, t):
+        return np.broadcast_to(self.rates, (*np.shape(t), 2))
+
+
+FMU_VARIANTS = {
+    "low-purcell": ({"regime": 1, "gait": 1}, 0.0),
+    "high-potential-flow-purcell": ({"regime": 2, "gait": 1, "added_mass": 2}, 0.0),
+    "low-period-start-pose": (
+        {
+            "regime": 1,
+            "gait": 1,
+            "gait_period": 2.5,
+            "x_start": 0.3,
+            "y_start": -0.2,
+            "theta_start": 0.7,
+        },
+        0.625,
+    ),
+    "high-ellipse-phase": (
+        {
+            "regime": 2,
+            "gait": 2,
+            "gait_period": 0.8,
+            "ellipse_amplitude1": 0.9,
+            "ellipse_amplitude2": 0.6,
+            "ellipse_phase": -1.2,
+            "theta_start": -1.0,
+        },
+        0.1,
+    ),
+    "high-potential-flow-ellipse": (
+        {
+            "regime": 2,
+            "gait": 2,
+            "added_mass": 2,
+            "ellipse_amplitude1": 1.1,
+            "ellipse_amplitude2": 0.7,
+            "ellipse_phase": 0.9,
+        },
+        0.0,
+    ),
+    "low-external-inputs": (
+        {
+            "regime": 1,
+            "gait": 0,
+            "alpha1_start": 0.2,
+            "alpha2_start": -0.3,
+            "alpha1_dot": 0.5,
+            "alpha2_dot": -0.4,
+        },
+        0.0,
+    ),
+    "high-other-aspect": ({"regime": 2, "gait": 1, "aspect_ratio": 5.0, "length": 2.0}, 0.0),
+}
+
+
+def _python_reference(values: dict, start: float) -> np.ndarray:
+    """World pose after one gait period (one time unit for external inputs), from the
+    Python model with the same parameters, gait and start."""
+    regime = "low_re" if values["regime"] == 1 else "high_re"
+    params = {"length": values.get("length", 1.0)}
+    if regime == "high_re":
+        params["aspect_ratio"] = values.get("aspect_ratio", 10.0)
+        params["added_mass"] = "potential_flow" if values.get("added_mass") == 2 else "paper"
+    period = values.get("gait_period", 1.0)
+    if values["gait"] == 1:
+        stroke = _Shifted(strokes.purcell_square(values.get("gait_amplitude", 1.0)), start / period)
+    elif values["gait"] == 2:
+        a1, a2, phase = (
+            values[k] for k in ("ellipse_amplitude1", "ellipse_amplitude2", "ellipse_phase")
+        )
+        ellipse = strokes.Fourier([0, 0], [[a1, a2 * np.cos(phase)]], [[0, a2 * np.sin(phase)]])
+        stroke = _Shifted(ellipse, start / period)
+    else:
+        stroke = _Line(
+            (values["alpha1_start"], values["alpha2_start"]),
+            (values["alpha1_dot"], values["alpha2_dot"]),
+        )
+    xi = gait.original_frame(numeric_swimmer(regime, **params))
+    delta = gait.integrate(xi, stroke, tol=1e-12).displacement
+    pose = [values.get(k, 0.0) for k in ("x_start", "y_start", "theta_start")]
+    return se2.compose(np.array(pose), delta)
+
+
+@pytest.mark.parametrize("version", ["fmi2", "fmi3"])
+@pytest.mark.parametrize("variant", list(FMU_VARIANTS))
+def test_every_fmu_variant_matches_python(built, version, variant):
+    """Added mass, both regimes, every gait, startTime ≠ 0, gait_period ≠ 1, a start pose,
+    external inputs, an off-table aspect ratio (optimized frame NaN, pose still exact)."""
+    values, start = FMU_VARIANTS[variant]
+    period = values.get("gait_period", 1.0) if values["gait"] else 1.0
+    r = fmpy.simulate_fmu(
+        str(built[version]),
+        start_values=values,
+        start_time=start,
+        stop_time=start + period,
+        step_size=period / 50,
+        output_interval=period / 50,
+        fmi_type="CoSimulation",
+    )
+    got = np.array([r[k][-1] for k in ("x", "y", "theta")])
+    np.testing.assert_allclose(got, _python_reference(values, start), atol=1e-9)
+    off_table = values.get("aspect_ratio", 10.0) != 10.0
+    assert np.isnan(r["x_opt"][-1]) == off_table
+
+
+def test_fmu_tolerance_is_honoured(built):
+    """The integrator's error follows its tolerance: 1e-5 is visibly looser than 1e-12."""
+    values = {"regime": 2, "gait": 1, "gait_amplitude": 1.3}
+    ref = _python_reference(values, 0.0)
+    errors = {}
+    for tol in (1e-5, 1e-12):
+        r = fmpy.simulate_fmu(
+            str(built["fmi2"]),
+            start_values={**values, "tolerance": tol},
+            stop_time=1.0,
+            step_size=0.25,
+            output_interval=0.25,
+        )
+        errors[tol] = np.max(np.abs([r[k][-1] - v for k, v in zip("xy", ref, strict=False)]))
+    assert errors[1e-12] < 1e-11 < errors[1e-5] < 1e-4
