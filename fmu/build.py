@@ -177,10 +177,10 @@ def build(codegen: Path, coordinates: list[Path], out: Path) -> list[Path]:
     docs = index_html(token, starts)
     platforms = [p for p in PLATFORMS if shutil.which(p.compiler)]
     if len(platforms) < len(PLATFORMS):
-        say(
-            f"{MINGW} is not installed, so there are no Windows binaries"
-            " (apt-get install mingw-w64)"
-        )
+        missing = f"{MINGW} is not installed, so there are no Windows binaries"
+        if os.environ.get("CI"):  # CI must ship what a release ships: never drop win64 quietly
+            raise RuntimeError(f"{missing}; CI requires them (apt-get install mingw-w64)")
+        say(f"{missing} (apt-get install mingw-w64)")
     built = []
     with tempfile.TemporaryDirectory() as tmp:
         work = Path(tmp)

@@ -232,3 +232,28 @@ def test_generated_code_runs_without_builtins():
     src = textwrap.dedent(GOOD)
     ns = codecheck.load(src, "builtins")
     assert set(ns["__builtins__"]) == {"__import__"}
+
+
+def test_entries_are_keyed_by_sympy_version_and_source(tmp_path, monkeypatch):
+    """A new SymPy or an edited derivation source gives a new key: the old entry is not read,
+    the derivation runs again and is stored under the new key."""
+    import shutil
+
+    monkeypatch.setenv("SWIMGEOM_CACHE", str(tmp_path / "cache"))
+    derive("low_re")
+    before = cache.key(LOW)
+    assert entry(LOW, "low_re-rft").exists()
+
+    monkeypatch.setattr(cache, "version", lambda name: "0.0.0-other")
+    assert cache.key(LOW) != before
+    assert not entry(LOW, "low_re-rft").exists()
+    derive("low_re")
+    assert entry(LOW, "low_re-rft").exists()
+    monkeypatch.undo()
+    monkeypatch.setenv("SWIMGEOM_CACHE", str(tmp_path / "cache"))
+
+    source = tmp_path / "source"
+    shutil.copytree(cache._SOURCE_DIR, source, ignore=shutil.ignore_patterns("__pycache__"))
+    (source / "tensors.py").write_text((source / "tensors.py").read_text() + "\n# edited\n")
+    monkeypatch.setattr(cache, "_SOURCE_DIR", source)
+    assert cache.key(LOW) != before

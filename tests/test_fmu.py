@@ -25,14 +25,13 @@ from swimgeom.model.fields import Grid
 pytestmark = pytest.mark.slow  # builds and imports the FMUs
 DRIVER = Path(__file__).parent / "c" / "fmi2_driver.c"
 HEADERS = fmu_build.HEADERS
-IN_CI = bool(os.environ.get("CI"))
 
 
 def require(tool: str) -> str:
     """A tool the test needs: in CI its absence is a failure (.ci/run installs it), else a skip."""
     path = shutil.which(tool)
     if path is None:
-        if IN_CI:
+        if os.environ.get("CI"):
             pytest.fail(f"{tool} is not installed; .ci/run must install it")
         pytest.skip(f"{tool} not installed")
     return path
@@ -864,3 +863,18 @@ def test_fmu_tolerance_is_honoured(built):
         )
         errors[tol] = np.max(np.abs([r[k][-1] - v for k, v in zip("xy", ref, strict=False)]))
     assert errors[1e-12] < 1e-11 < errors[1e-5] < 1e-4
+
+
+def test_ci_cannot_quietly_skip(built, tmp_path, monkeypatch):
+    """.ci/run sets CI itself; under CI a missing tool fails its test (require) and a missing
+    mingw-w64 fails the FMU build instead of dropping the win64 binary."""
+    run = (Path(__file__).parents[1] / ".ci" / "run").read_text()
+    assert re.search(r"^export CI=true$", run, re.M)
+    real_which = shutil.which
+    monkeypatch.setattr(shutil, "which", lambda t: None if t == fmu_build.MINGW else real_which(t))
+    monkeypatch.setenv("CI", "true")
+    with pytest.raises(RuntimeError, match="CI requires them"):
+        fmu_build.build(built["codegen"], built["coords"], tmp_path)
+    monkeypatch.setattr(shutil, "which", lambda t: None)
+    with pytest.raises(pytest.fail.Exception, match="not installed; .ci/run must install it"):
+        require("wine")

@@ -82,6 +82,36 @@ def test_gait_converges_under_refinement(models):
     assert errors[1] / errors[2] > 12  # fourth order: ×16 per halving
 
 
+FIGURE_EIGHT = strokes.Fourier([0.2, -0.1], [[0.0, 0.0], [0.0, 0.0]], [[1.2, 0.0], [0.0, 0.7]])
+TWICE_ROUND = strokes.Fourier([0.3, 0.1], [[0.0, 0.0], [0.6, 0.0]], [[0.0, 0.0], [0.0, 0.6]])
+
+
+def test_area_integral_weights_by_winding_number():
+    """Self-intersecting loops, as the docstring claims: a figure eight's lobes cancel, a circle
+    run round twice counts twice (f ≡ 1 gives the signed, winding-weighted area)."""
+
+    def one(a1, a2):
+        return np.ones((*np.shape(a1), 1))
+
+    assert estimates.area_integral(one, FIGURE_EIGHT)[0] == pytest.approx(0.0, abs=1e-12)
+    assert estimates.area_integral(one, TWICE_ROUND)[0] == pytest.approx(2 * np.pi * 0.36)
+
+    def left(a1, a2):  # only the left lobe (α1 < 0.2) of the figure eight has weight
+        return (a1 - 0.2)[..., None]
+
+    lobes = estimates.area_integral(left, FIGURE_EIGHT)[0]
+    assert abs(lobes) > 0.1  # the lobes' opposite orientations do not cancel here
+
+
+@pytest.mark.parametrize("name", ["low_re", "high_re"])
+def test_stokes_on_self_intersecting_loops(models, name):
+    n = models[name]
+    for stroke in (FIGURE_EIGHT, TWICE_ROUND):
+        line = estimates.line_integral(lambda a, b: original(n, a, b).fields, stroke, 128)
+        area = estimates.area_integral(lambda a, b: original(n, a, b).curl, stroke, 64, 8)
+        np.testing.assert_allclose(area, line, atol=1e-8)
+
+
 def test_gait_rejects_bad_tolerance(models):
     with pytest.raises(ValueError, match="tolerance"):
         gait.integrate(gait.original_frame(models["low_re"]), LOOPS[0], tol=float("nan"))

@@ -227,3 +227,38 @@ def test_changing_a_swimmer_parameter_carries_through_to_fmu_and_paper(clean_run
     assert re.search(r'name="drag_ratio"[^>]*>\s*<Real start="3.0"/>', md)
     checks = json.loads((repo / "results/fmu/checks.json").read_text())
     assert checks["ThreeLinkSwimmer.fmu"]["purcell"]["low_re"]["max_abs_difference"] < 1e-8
+
+
+def test_every_number_in_numbers_json_comes_from_its_result(clean_run):
+    """The paper quotes numbers.json: each value equals the results file it was taken from."""
+    import numpy as np
+
+    repo, _ = clean_run
+    numbers = json.loads((repo / "results/paper/numbers.json").read_text())
+    for case, quoted in numbers["cases"].items():
+        summary = json.loads((repo / f"results/{case}/summary.json").read_text())
+        for key, value in summary.items():
+            if key != "parameters":
+                assert quoted[key] == value, (case, key)
+        with np.load(repo / f"results/{case}/optimized_coordinates.npz") as f:
+            assert quoted["coordinates_check"] == json.loads(str(f["check"]))
+            assert quoted["grid_points"] == len(f["alpha"])
+            assert quoted["grid_half_width"] == float(f["alpha"][-1])
+    with (
+        np.load(repo / "results/high_re/fields.npz") as a,
+        np.load(repo / "results/high_re_potential_flow/fields.npz") as b,
+    ):
+        ca, cb = a["curl_original"][..., 2], b["curl_original"][..., 2]
+        assert numbers["added_mass"] == {
+            "max_abs_theta_height_paper": float(np.max(np.abs(ca))),
+            "max_abs_theta_height_potential_flow": float(np.max(np.abs(cb))),
+            "max_abs_difference": float(np.max(np.abs(cb - ca))),
+        }
+    for regime, quoted in numbers["strokes"].items():
+        data = json.loads((repo / f"results/{regime}/optimal_strokes.json").read_text())
+        assert quoted["c_tow"] == data["c_tow"] and quoted["order"] == data["order"]
+        for name, o in data["objectives"].items():
+            for key in ("efficiency", "distance", "dtheta", "pinched"):
+                assert quoted[name][key] == o[key], (regime, name, key)
+        for name, o in data["comparison"].items():
+            assert quoted[name] == o
