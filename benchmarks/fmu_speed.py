@@ -40,11 +40,13 @@ def rates(fmus: list[Path], runs: int = 5, n: int = 400_000) -> list[list[float]
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
         exe = tmp / "driver"
+        libs = [unpack(f, tmp / str(i)) for i, f in enumerate(fmus)]
+        sources = tmp / "0" / "sources"  # the driver's value references: the FMU's config.h
         subprocess.run(
-            ["cc", "-std=c99", "-O2", f"-I{HEADERS}", str(DRIVER), "-o", str(exe), "-ldl", "-lm"],
+            ["cc", "-std=c99", "-O2", f"-I{HEADERS}", f"-I{sources}", str(DRIVER)]
+            + ["-o", str(exe), "-ldl", "-lm"],
             check=True,
         )
-        libs = [unpack(f, tmp / str(i)) for i, f in enumerate(fmus)]
         out = [[] for _ in fmus]
         for _ in range(runs):
             for k, (lib, guid) in enumerate(libs):

@@ -9,13 +9,15 @@ properties:
     additionalProperties: false
     required: [low_re, high_re]
     properties:
+      # numeric bounds of every model parameter and tolerance are filled in from
+      # derivation/parameters.py (swimgeom.workflow.config.with_parameter_bounds)
       low_re:
         type: object
         additionalProperties: false
         properties:
-          length: {type: number, exclusiveMinimum: 0, description: total swimmer length}
-          drag_ratio: {type: number, exclusiveMinimum: 0, description: lateral/longitudinal drag}
-          drag_coefficient: {type: number, exclusiveMinimum: 0}
+          length: {type: number, description: total swimmer length}
+          drag_ratio: {type: number, description: lateral/longitudinal drag}
+          drag_coefficient: {type: number}
       high_re:
         type: object
         additionalProperties: false
@@ -24,9 +26,9 @@ properties:
         # rotational added mass and the workflow always runs the potential-flow variant beside
         # it (results/high_re_potential_flow/) for the comparison
         properties:
-          length: {type: number, exclusiveMinimum: 0}
-          aspect_ratio: {type: number, exclusiveMinimum: 1}
-          fluid_density: {type: number, exclusiveMinimum: 0}
+          length: {type: number}
+          aspect_ratio: {type: number}
+          fluid_density: {type: number}
           added_mass: {enum: [paper], description: "the potential-flow variant always runs beside it"}
   grid:
     type: object
@@ -42,7 +44,7 @@ properties:
     required: [amplitudes, tolerance]
     properties:
       amplitudes: {type: string, pattern: "^[0-9.]+:[0-9.]+:[0-9.]+$|^[0-9.]+(,[0-9.]+)*$"}
-      tolerance: {type: number, exclusiveMinimum: 0, maximum: 1.0e-4}
+      tolerance: {type: number, maximum: 1.0e-4}
   figures:
     type: object
     additionalProperties: false
@@ -62,4 +64,4 @@ properties:
     properties:
       order: {type: integer, minimum: 1, maximum: 12}
       joint_limit: {type: number, exclusiveMinimum: 0, maximum: 3.141592653589793}
-      tolerance: {type: number, exclusiveMinimum: 0, maximum: 1.0e-4}
+      tolerance: {type: number, maximum: 1.0e-4}

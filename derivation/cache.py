@@ -3,7 +3,8 @@
 Location: ``$SWIMGEOM_CACHE`` if set and not empty, else ``results/cache/derivation`` under the
 working directory. An entry ``<name>-<key>.json`` holds {"format", "name", "key", "inputs",
 "payload", "sha256"}; the key changes whenever the inputs (regime, structural options), the
-SymPy version or any source file of this package change, so stale entries are never read.
+SymPy version or a source file the derivation executes (:data:`FINGERPRINTED`) change, so
+stale entries are never read.
 
 Nothing in the cache can run code: payloads are JSON (expression trees decoded through a
 whitelist, :mod:`.serial`, or generated numpy source that :mod:`.codecheck` verifies before it
@@ -36,11 +37,27 @@ def cache_dir() -> Path:
     return Path(value) if value else Path.cwd() / "results" / "cache" / "derivation"
 
 
+#: the modules whose code decides what a cache entry holds (the derivation, its simplification,
+#: the code printers, the parameter table and the entry formats); editing any other module of
+#: the package (the CLI, the numeric evaluator, the checker) keeps the cache valid
+FINGERPRINTED = (
+    "cache.py",
+    "codegen.py",
+    "connection.py",
+    "kinematics.py",
+    "parameters.py",
+    "serial.py",
+    "swimmer.py",
+    "tensors.py",
+    "trigpoly.py",
+)
+
+
 def source_fingerprint() -> str:
     h = hashlib.sha256()
-    for path in sorted(_SOURCE_DIR.glob("*.py")):
-        h.update(path.name.encode())
-        h.update(path.read_bytes())
+    for name in FINGERPRINTED:
+        h.update(name.encode())
+        h.update((_SOURCE_DIR / name).read_bytes())
     return h.hexdigest()
 
 

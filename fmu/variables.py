@@ -4,8 +4,11 @@ Each value reference, unit, start value and the GUID exist once, here.
 """
 
 import hashlib
+import math
 from dataclasses import dataclass
 from xml.sax.saxutils import escape
+
+from swimgeom.derivation.parameters import PARAMETERS, TOLERANCE_RANGE
 
 MODEL_NAME = "ThreeLinkSwimmer"
 
@@ -122,8 +125,54 @@ VARIABLES: tuple[Variable, ...] = (
 STATES = ("alpha1", "alpha2", "x", "y", "theta")
 
 
+#: value references, explicit and stable: a new variable takes a new number, none is reused or
+#: renumbered when the table is reordered (0 is the FMI 3 time)
+VALUE_REFERENCES = {
+    "regime": 1,
+    "added_mass": 2,
+    "gait": 3,
+    "length": 4,
+    "drag_ratio": 5,
+    "aspect_ratio": 6,
+    "fluid_density": 7,
+    "alpha1_start": 8,
+    "alpha2_start": 9,
+    "x_start": 10,
+    "y_start": 11,
+    "theta_start": 12,
+    "gait_amplitude": 13,
+    "gait_period": 14,
+    "ellipse_amplitude1": 15,
+    "ellipse_amplitude2": 16,
+    "ellipse_phase": 17,
+    "tolerance": 18,
+    "alpha1_dot": 19,
+    "alpha2_dot": 20,
+    "x": 21,
+    "y": 22,
+    "theta": 23,
+    "alpha1": 24,
+    "alpha2": 25,
+    "xi_x": 26,
+    "xi_y": 27,
+    "xi_theta": 28,
+    "x_opt": 29,
+    "y_opt": 30,
+    "theta_opt": 31,
+    "der(alpha1)": 32,
+    "der(alpha2)": 33,
+    "der(x)": 34,
+    "der(y)": 35,
+    "der(theta)": 36,
+}
+if set(VALUE_REFERENCES) != {v.name for v in VARIABLES} or len(
+    set(VALUE_REFERENCES.values())
+) != len(VALUE_REFERENCES) or 0 in VALUE_REFERENCES.values():
+    raise RuntimeError("fmu/variables.py: every variable needs its own value reference ≥ 1")
+
+
 def value_reference(v: Variable) -> int:
-    return VARIABLES.index(v) + 1
+    return VALUE_REFERENCES[v.name]
 
 
 def by_name(name: str) -> Variable:
@@ -176,8 +225,12 @@ def config_h(guid_text: str, starts: dict[str, float]) -> str:
             lines.append(f"#define SWIMGEOM_{ctype}_{causality.upper()}S(X) {body}")
     lines.append(
         "#define SWIMGEOM_PARAMETER_SPANS(X) "
-        + " ".join(f"X({n}, {float(lo)!r}, {float(hi)!r})" for n, (lo, hi) in parameter_spans().items())
+        + " ".join(f"X({n}, {m!r}, {lo!r}, {hi!r})" for n, (m, lo, hi) in parameter_spans().items())
     )
+    lines += [
+        f"#define SWIMGEOM_TOLERANCE_MIN {TOLERANCE_RANGE[0]!r}",
+        f"#define SWIMGEOM_TOLERANCE_MAX {TOLERANCE_RANGE[1]!r}",
+    ]
     initial = [v for v in VARIABLES if v.causality in ("parameter", "input")]
     lines.append(
         "#define SWIMGEOM_START_VALUES(X) "
@@ -187,17 +240,28 @@ def config_h(guid_text: str, starts: dict[str, float]) -> str:
     return "\n".join(lines)
 
 
-def parameter_spans() -> dict[str, tuple[float, float]]:
-    """The representable range of each FMU parameter that is also a Python model parameter
-    (from swimgeom.derivation.parameters: one source for both)."""
-    from swimgeom.derivation.parameters import PARAMETERS
+def parameter_spans() -> dict[str, tuple[float, float, float]]:
+    """(exclusive minimum, inclusive low, inclusive high) of each FMU parameter that is also a
+    Python model parameter, from swimgeom.derivation.parameters: one source for the Python
+    checks, the FMU's checks and the model description's min/max."""
 
     table = {**PARAMETERS["low_re"], **PARAMETERS["high_re"]}
     return {
-        v.name: table[v.name].span
+        v.name: (float(table[v.name].minimum), *(float(x) for x in table[v.name].span))
         for v in VARIABLES
         if v.causality == "parameter" and v.type == "Real" and v.name in table
     }
+
+
+def bounds(v: Variable) -> tuple[float | None, float | None]:
+    """The model description's inclusive (min, max) of a variable."""
+    spans = parameter_spans()
+    if v.name in spans:
+        exclusive, lo, hi = spans[v.name]
+        return (lo if lo > exclusive else math.nextafter(exclusive, math.inf)), hi
+    if v.name == "tolerance":
+        return TOLERANCE_RANGE[0], math.nextafter(TOLERANCE_RANGE[1], 0.0)
+    return v.minimum, v.maximum
 
 
 def _units() -> list[str]:
@@ -222,10 +286,11 @@ def _attrs(v: Variable, starts: dict[str, float]) -> str:
     start = start_value(v, starts)
     if v.unit and v.unit != "1":
         a.append(f'unit="{v.unit}"')
-    if v.minimum is not None:
-        a.append(f'min="{v.minimum:g}"')
-    if v.maximum is not None:
-        a.append(f'max="{v.maximum:g}"')
+    low, high = bounds(v)
+    if low is not None:
+        a.append(f'min="{low!r}"' if v.type == "Real" else f'min="{int(low)}"')
+    if high is not None:
+        a.append(f'max="{high!r}"' if v.type == "Real" else f'max="{int(high)}"')
     if start is not None:
         a.append(f'start="{start!r}"' if v.type == "Real" else f'start="{int(start)}"')
     if v.derivative is not None:

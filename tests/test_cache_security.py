@@ -254,6 +254,25 @@ def test_entries_are_keyed_by_sympy_version_and_source(tmp_path, monkeypatch):
 
     source = tmp_path / "source"
     shutil.copytree(cache._SOURCE_DIR, source, ignore=shutil.ignore_patterns("__pycache__"))
-    (source / "tensors.py").write_text((source / "tensors.py").read_text() + "\n# edited\n")
     monkeypatch.setattr(cache, "_SOURCE_DIR", source)
+    assert cache.key(LOW) == before
+    (source / "cli.py").write_text((source / "cli.py").read_text() + "\n# a help text edited\n")
+    assert cache.key(LOW) == before  # the CLI is not part of what an entry holds
+    (source / "tensors.py").write_text((source / "tensors.py").read_text() + "\n# edited\n")
     assert cache.key(LOW) != before
+
+
+def test_fingerprint_covers_every_module_the_derivation_imports():
+    """Every derivation module imported by derive() + codegen is fingerprinted."""
+    import subprocess
+    import sys
+
+    code = (
+        "import sys; from swimgeom.derivation import derive, codegen; "
+        "d = derive('low_re'); codegen.generate_numpy(d); "
+        "print(' '.join(sorted(m.split('.')[-1] for m in sys.modules "
+        "if m.startswith('swimgeom.derivation.'))))"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    imported = {f"{m}.py" for m in out.stdout.split()}
+    assert imported - {"numeric.py", "codecheck.py"} <= set(cache.FINGERPRINTED), imported

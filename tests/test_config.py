@@ -33,12 +33,12 @@ def test_shipped_configs_pass():
     "path,value,message",
     [
         ("regimes.low_re.length", float("nan"), "regimes.low_re: parameter length=nan must be"),
-        ("regimes.high_re.length", float("inf"), "length=inf must be finite"),
+        ("regimes.high_re.length", float("inf"), "length = inf: inf is greater than the maximum"),
         ("purcell.amplitudes", "0:2.25:0", "must be START:STOP:STEP (step > 0)"),
         ("purcell.amplitudes", "...:.:.", "must be START:STOP:STEP"),
         ("purcell.amplitudes", "0:2:0.0000001", "give 2e+07 amplitudes, more than 10000"),
         ("purcell.amplitudes", "0:4:0.5", "must lie in [0, 3.14159] rad"),
-        ("purcell.tolerance", 1.0e-300, "purcell.tolerance: tolerance 1e-300 must be in [1e-13"),
+        ("purcell.tolerance", 1.0e-300, "tolerance = 1e-300: 1e-300 is less than the minimum of"),
         ("strokes.tolerance", 0.5, "strokes.tolerance = 0.5: 0.5 is greater than the maximum"),
         ("figures.shapes", ["9.9,9.9", "0,0"], "shapes[0]: shape '9.9,9.9' lies outside"),
         ("figures.shapes", ["1;2", "0,0"], "figures.shapes[0] = '1;2': '1;2' does not match"),
@@ -65,3 +65,20 @@ def test_duplicate_keys_are_refused(tmp_path):
     f.write_text("grid:\n  half_width: 3\n  half_width: 2\n")
     with pytest.raises(ConfigError, match=r"dup.yaml: key 'half_width' appears twice \(line 3\)"):
         check(BASE, SCHEMA, [f])
+
+
+def test_schema_bounds_are_the_model_parameters():
+    """One source: the schema's bounds are filled in from derivation/parameters.py."""
+    from swimgeom.derivation.parameters import PARAMETERS
+    from swimgeom.workflow.config import with_parameter_bounds
+
+    raw = yaml.safe_load(SCHEMA.read_text())
+    assert "exclusiveMinimum" not in raw["properties"]["regimes"]["properties"]["high_re"][
+        "properties"
+    ]["aspect_ratio"]
+    schema = with_parameter_bounds(raw)
+    prop = schema["properties"]["regimes"]["properties"]["high_re"]["properties"]["aspect_ratio"]
+    p = PARAMETERS["high_re"]["aspect_ratio"]
+    assert (prop["exclusiveMinimum"], prop["minimum"], prop["maximum"]) == (p.minimum, *p.span)
+    with pytest.raises(ConfigError, match="aspect_ratio = 1: 1 is less than or equal to"):
+        check(with_value("regimes.high_re.aspect_ratio", 1), SCHEMA)

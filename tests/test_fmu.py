@@ -125,7 +125,7 @@ def test_tables_for_another_swimmer(built, tmp_path, capfd):
     analysis.run_optimize("low_re", params, Grid(31), low)
     fmi2, _ = fmu_build.build(built["codegen"], [low, *built["coords"][1:]], tmp_path / "out")
     md = zipfile.ZipFile(fmi2).read("modelDescription.xml").decode()
-    assert re.search(r'name="drag_ratio"[^>]*>\s*<Real start="3.0"/>', md)
+    assert re.search(r'name="drag_ratio"[^>]*>\s*<Real [^>]*start="3.0"/>', md)
     got = checks.simulate_purcell(fmi2, 1, 1.0, length=2.0)
     numeric = numeric_swimmer("low_re", **params)
     ref = gait.integrate(gait.original_frame(numeric), strokes.purcell_square(1.0), tol=1e-12)
@@ -248,18 +248,30 @@ def test_instances_are_independent(built):
 
 
 def _unzip_binary(built, tmp_path) -> Path:
-    with zipfile.ZipFile(built["fmi2"]) as z:
-        z.extractall(tmp_path / "fmu")
+    if not (tmp_path / "fmu").exists():
+        with zipfile.ZipFile(built["fmi2"]) as z:
+            z.extractall(tmp_path / "fmu")
     return tmp_path / "fmu"
+
+
+def compile_driver(
+    built,
+    tmp_path,
+    exe: Path,
+    compiler: str = "cc",
+    flags=("-std=c99", "-O2"),
+    libs=("-ldl", "-lm"),
+) -> Path:
+    """Our C importer, its value references taken from the FMU's generated config.h."""
+    sources = _unzip_binary(built, tmp_path) / "sources"
+    command = [compiler, *flags, f"-I{HEADERS}", f"-I{sources}", str(DRIVER), "-o", str(exe)]
+    subprocess.run([*command, *libs], check=True)
+    return exe
 
 
 def test_misuse_is_rejected_with_named_messages(built, tmp_path):
     fmu = _unzip_binary(built, tmp_path)
-    exe = tmp_path / "driver"
-    subprocess.run(
-        ["cc", "-std=c99", "-O2", f"-I{HEADERS}", str(DRIVER), "-o", str(exe), "-ldl", "-lm"],
-        check=True,
-    )
+    exe = compile_driver(built, tmp_path, tmp_path / "driver")
     out = subprocess.run(
         [str(exe), str(fmu / "binaries/linux64/ThreeLinkSwimmer.so"), "misuse", built["guid"]],
         capture_output=True,
@@ -300,10 +312,7 @@ def test_random_call_sequences_under_sanitizers(built, tmp_path):
         ],
         check=True,
     )
-    exe = tmp_path / "driver_asan"
-    subprocess.run(
-        ["cc", *flags, f"-I{HEADERS}", str(DRIVER), "-o", str(exe), "-ldl", "-lm"], check=True
-    )
+    exe = compile_driver(built, tmp_path, tmp_path / "driver_asan", flags=flags)
     for seed in ("1", "2"):
         out = subprocess.run(
             [str(exe), str(lib), "fuzz", built["guid"], "3000", seed],
@@ -316,11 +325,7 @@ def test_random_call_sequences_under_sanitizers(built, tmp_path):
 def test_instantiate_free_cycles_leak_nothing(built, tmp_path):
     require("valgrind")
     fmu = _unzip_binary(built, tmp_path)
-    exe = tmp_path / "driver"
-    subprocess.run(
-        ["cc", "-std=c99", "-O2", f"-I{HEADERS}", str(DRIVER), "-o", str(exe), "-ldl", "-lm"],
-        check=True,
-    )
+    exe = compile_driver(built, tmp_path, tmp_path / "driver")
     out = subprocess.run(
         [
             "valgrind",
@@ -346,19 +351,8 @@ def test_win64_dll_under_wine(built, tmp_path):
     fmu = _unzip_binary(built, tmp_path)
     dll = fmu / "binaries/win64/ThreeLinkSwimmer.dll"
     assert dll.exists()
-    exe = tmp_path / "driver.exe"
-    subprocess.run(
-        [
-            fmu_build.MINGW,
-            "-std=c99",
-            "-O2",
-            f"-I{HEADERS}",
-            str(DRIVER),
-            "-o",
-            str(exe),
-            "-static",
-        ],
-        check=True,
+    exe = compile_driver(
+        built, tmp_path, tmp_path / "driver.exe", fmu_build.MINGW, libs=("-static",)
     )
     env = os.environ | {"WINEDEBUG": "-all", "WINEPREFIX": str(tmp_path / "wine")}
     out = subprocess.run(
@@ -707,8 +701,11 @@ def test_fmu_parameter_spans_are_the_python_ones(built, capfd):
 
     from swimgeom.fmu.variables import parameter_spans
 
-    assert parameter_spans()["length"] == (1e-60, 1e60)
-    assert parameter_spans()["drag_ratio"] == (1e-12, 1e12)
+    assert parameter_spans()["length"] == (0.0, 1e-60, 1e60)
+    assert parameter_spans()["aspect_ratio"] == (1.0, 1.0, 1e12)
+    md = zipfile.ZipFile(built["fmi2"]).read("modelDescription.xml").decode()
+    assert re.search(r'name="aspect_ratio"[^>]*>\s*<Real [^>]*min="1.0000000000000002"', md)
+    assert re.search(r'name="tolerance"[^>]*>\s*<Real [^>]*min="1e-13" max="0.009999', md)
     _, _, s = _initialized_slave(built, "fmi2", length=1e70)
     with pytest.raises(FMICallException):
         s.exitInitializationMode()
@@ -878,3 +875,20 @@ def test_ci_cannot_quietly_skip(built, tmp_path, monkeypatch):
     monkeypatch.setattr(shutil, "which", lambda t: None)
     with pytest.raises(pytest.fail.Exception, match="not installed; .ci/run must install it"):
         require("wine")
+
+
+@pytest.mark.parametrize("version", ["fmi2", "fmi3"])
+def test_a_logged_warning_returns_warning_status(built, version, capfd):
+    """As the reference FMUs do: initialization that logs a warning (off-table drag ratio:
+    the optimized frame is NaN) returns fmi2Warning / fmi3Warning, not OK."""
+    def exit_status(s) -> int:  # the raw status (fmpy's wrappers do not return warnings)
+        call = getattr(s, f"{version}ExitInitializationMode")
+        return int(call(s.component))
+
+    _, _, s = _initialized_slave(built, version, drag_ratio=3.0)
+    assert exit_status(s) == 1  # fmi2Warning == fmi3Warning == 1
+    assert "optimized-frame table is for drag_ratio = 2, not 3" in capfd.readouterr().out
+    s.freeInstance()
+    _, _, s = _initialized_slave(built, version)
+    assert exit_status(s) == 0
+    s.freeInstance()

@@ -224,7 +224,7 @@ def test_changing_a_swimmer_parameter_carries_through_to_fmu_and_paper(clean_run
     assert numbers["cases"]["high_re"]["parameters"]["aspect_ratio"] == 10.0
     with zipfile.ZipFile(repo / "results/fmu/ThreeLinkSwimmer.fmu") as fmu:
         md = fmu.read("modelDescription.xml").decode()
-    assert re.search(r'name="drag_ratio"[^>]*>\s*<Real start="3.0"/>', md)
+    assert re.search(r'name="drag_ratio"[^>]*>\s*<Real [^>]*start="3.0"/>', md)
     checks = json.loads((repo / "results/fmu/checks.json").read_text())
     assert checks["ThreeLinkSwimmer.fmu"]["purcell"]["low_re"]["max_abs_difference"] < 1e-8
 

@@ -12,7 +12,13 @@ from pathlib import Path
 import jsonschema
 import yaml
 
-from swimgeom.derivation.parameters import ParameterError, check_tolerance, resolve
+from swimgeom.derivation.parameters import (
+    PARAMETERS,
+    TOLERANCE_RANGE,
+    ParameterError,
+    check_tolerance,
+    resolve,
+)
 from swimgeom.model.options import amplitudes, shape_pair
 
 
@@ -40,6 +46,20 @@ def check_file(path: Path) -> None:
         raise ConfigError(f"config file {path}: {exc}") from None
 
 
+def with_parameter_bounds(schema: dict) -> dict:
+    """The schema with every model parameter's bounds and every tolerance's lower bound filled
+    in from :mod:`swimgeom.derivation.parameters` (schema.yaml holds only the structure)."""
+    for regime, spec in schema["properties"]["regimes"]["properties"].items():
+        for name, prop in spec["properties"].items():
+            p = PARAMETERS[regime][name]
+            if prop.get("type") == "number":
+                prop["exclusiveMinimum"] = p.minimum
+                prop["minimum"], prop["maximum"] = p.span
+    for section in ("purcell", "strokes"):
+        schema["properties"][section]["properties"]["tolerance"]["minimum"] = TOLERANCE_RANGE[0]
+    return schema
+
+
 def _schema_error(config: dict, schema: dict) -> str | None:
     validator = jsonschema.Draft202012Validator(schema)
     errors = sorted(validator.iter_errors(config), key=lambda e: list(e.absolute_path))
@@ -57,7 +77,7 @@ def check(config: dict, schema_path: Path, files: list[Path] = ()) -> None:
     """Raise ConfigError for the first thing wrong with ``config`` (see module docstring)."""
     for path in files:
         check_file(path)
-    schema = yaml.safe_load(Path(schema_path).read_text())
+    schema = with_parameter_bounds(yaml.safe_load(Path(schema_path).read_text()))
     if (message := _schema_error(config, schema)) is not None:
         raise ConfigError(message)
     half = config["grid"]["half_width"]

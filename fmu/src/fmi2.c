@@ -9,7 +9,12 @@
 #define BEGIN(mask, name) \
     Instance *c = instance_begin(comp, (mask), (name)); \
     if (!c) return fmi2Error
-#define RESULT(call) ((call) == 0 ? fmi2OK : fmi2Error)
+/* instance results: 0 ok, 1 ok with a logged warning, -1 error */
+static fmi2Status result(int r)
+{
+    return r == 0 ? fmi2OK : r == 1 ? fmi2Warning : fmi2Error;
+}
+#define RESULT(call) result(call)
 
 static void fmi2_log(const Instance *c, int status, const char *category, const char *message)
 {

@@ -12,7 +12,12 @@
 #define BEGIN(mask, name) \
     Instance *c = instance_begin(instance, (mask), (name)); \
     if (!c) return fmi3Error
-#define RESULT(call) ((call) == 0 ? fmi3OK : fmi3Error)
+/* instance results: 0 ok, 1 ok with a logged warning, -1 error */
+static fmi3Status result(int r)
+{
+    return r == 0 ? fmi3OK : r == 1 ? fmi3Warning : fmi3Error;
+}
+#define RESULT(call) result(call)
 
 static void fmi3_log(const Instance *c, int status, const char *category, const char *message)
 {

@@ -107,16 +107,18 @@ int instance_exit_initialization(Instance *c)
 {
     const char *name;
     double value, table;
+    int warned;
     if (swimmer_validate(&c->data, model_logger, c) != 0) return instance_fail(c);
     if (swimmer_check_gait_work(&c->data, c->data.time, 0.0, model_logger, c) != 0) return instance_fail(c);
-    if (!swimmer_frame_table_matches(&c->data, &name, &value, &table))
+    warned = !swimmer_frame_table_matches(&c->data, &name, &value, &table);
+    if (warned)
         instance_message(c, STATUS_WARNING,
                          "x_opt, y_opt, theta_opt are NaN: this FMU's optimized-frame table is for %s = %g, "
                          "not %g; rebuild the FMU with the pipeline for that value",
                          name, table, value);
     swimmer_initialize(&c->data, c->data.time);
     c->state = c->model_exchange ? EventMode : StepComplete;
-    return 0;
+    return warned; /* a logged warning is reported as a warning status */
 }
 
 int instance_do_step(Instance *c, double t, double h)

@@ -71,6 +71,7 @@ void instance_message(Instance *c, int status, const char *fmt, ...);
 Instance *instance_begin(void *comp, int mask, const char *function);
 int instance_fail(Instance *c);
 int instance_set_logging(Instance *c, int on, size_t n, const char *const categories[]);
+/* 0, or 1 when it logged a warning (the optimized-frame table is for other parameters), or -1 */
 int instance_exit_initialization(Instance *c);
 int instance_do_step(Instance *c, double t, double h);
 int instance_get_real(Instance *c, const unsigned vr[], size_t n, double value[]);

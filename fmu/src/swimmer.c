@@ -43,23 +43,26 @@ int swimmer_validate(const SwimmerData *d, swimmer_logger log, void *env)
     if (d->regime != 1 && d->regime != 2) return bad(log, env, "regime", d->regime, "must be 1 (low Re) or 2 (high Re)");
     if (d->added_mass != 1 && d->added_mass != 2) return bad(log, env, "added_mass", d->added_mass, "must be 1 (paper) or 2 (potential flow)");
     if (d->gait < 0 || d->gait > 2) return bad(log, env, "gait", d->gait, "must be 0 (external), 1 (Purcell) or 2 (ellipse)");
-    if (!(d->length > 0)) return bad(log, env, "length", d->length, "must be > 0");
-    if (!(d->drag_ratio > 0)) return bad(log, env, "drag_ratio", d->drag_ratio, "must be > 0");
-    if (!(d->aspect_ratio > 1)) return bad(log, env, "aspect_ratio", d->aspect_ratio, "must be > 1");
-    if (!(d->fluid_density > 0)) return bad(log, env, "fluid_density", d->fluid_density, "must be > 0");
-    {
+    if (!(d->gait_period > 0)) return bad(log, env, "gait_period", d->gait_period, "must be > 0");
+    { /* the tolerance range and the bounds of the parameters the Python model shares: generated
+       * from its table */
         char why[96];
-#define X(name, lo, hi)                                                                   \
+        if (!(d->tolerance >= SWIMGEOM_TOLERANCE_MIN && d->tolerance < SWIMGEOM_TOLERANCE_MAX)) {
+            snprintf(why, sizeof why, "must be in [%g, %g)", SWIMGEOM_TOLERANCE_MIN, SWIMGEOM_TOLERANCE_MAX);
+            return bad(log, env, "tolerance", d->tolerance, why);
+        }
+#define X(name, exclusive, lo, hi)                                                          \
+        if (!(d->name > (exclusive))) {                                                      \
+            snprintf(why, sizeof why, "must be > %g", exclusive);                            \
+            return bad(log, env, #name, d->name, why);                                       \
+        }                                                                                    \
         if (!(d->name >= (lo) && d->name <= (hi))) {                                         \
             snprintf(why, sizeof why, "must be in [%g, %g] (representable results)", lo, hi); \
-            return bad(log, env, #name, d->name, why);                                         \
+            return bad(log, env, #name, d->name, why);                                       \
         }
         SWIMGEOM_PARAMETER_SPANS(X)
 #undef X
     }
-    if (!(d->gait_period > 0)) return bad(log, env, "gait_period", d->gait_period, "must be > 0");
-    if (!(d->tolerance >= SWIMMER_TOLERANCE_MIN && d->tolerance < SWIMMER_TOLERANCE_MAX))
-        return bad(log, env, "tolerance", d->tolerance, "must be in [1e-13, 0.01)");
     return 0;
 }
 

@@ -32,10 +32,8 @@ typedef struct {
     } coefficients;
 } SwimmerData;
 
-/* The relative tolerance range of the integrator (as the Python model's TOLERANCE_RANGE) and
- * the most gait pieces (Purcell corners or ellipse cycles) one step may span. */
-#define SWIMMER_TOLERANCE_MIN 1e-13
-#define SWIMMER_TOLERANCE_MAX 1e-2
+/* The most gait pieces (Purcell corners or ellipse cycles) one step may span. (The tolerance
+ * range and parameter bounds come from the Python model's table, in config.h.) */
 #define SWIMMER_MAX_GAIT_PIECES 100000
 
 /* Set parameter and input defaults (from the variable table). */

@@ -15,6 +15,8 @@
 #include <time.h>
 
 #include "fmi2Functions.h"
+/* the FMU's own generated config.h (compile with -I<fmu>/sources): value references vr_* */
+#include "config.h"
 
 #ifdef _WIN32
 #include <windows.h>
@@ -77,8 +79,8 @@ static void logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status sta
 static const fmi2CallbackFunctions callbacks = {logger, NULL, NULL, NULL, NULL};
 
 /* value references as in modelDescription.xml (checked by the Python test) */
-enum { VR_REGIME = 1, VR_GAIT = 3, VR_LENGTH = 4, VR_ASPECT = 6, VR_AMPLITUDE = 13, VR_A1DOT = 19, VR_X = 21,
-       VR_Y = 22, VR_THETA = 23 };
+enum { VR_REGIME = vr_regime, VR_GAIT = vr_gait, VR_LENGTH = vr_length, VR_ASPECT = vr_aspect_ratio,
+       VR_AMPLITUDE = vr_gait_amplitude, VR_A1DOT = vr_alpha1_dot, VR_X = vr_x, VR_Y = vr_y, VR_THETA = vr_theta };
 
 #define LOADSYM(name)                                                  \
     do {                                                               \
