@@ -25,8 +25,8 @@ import fmpy
 
 from swimgeom.derivation.parameters import STRUCTURAL, canonical
 from swimgeom.files.write import check_writable, write_atomic
-from swimgeom.model.analysis import read_coordinates
 from swimgeom.model.coordinates import OptimizedCoordinates
+from swimgeom.model.formats import read_coordinates
 
 from . import variables
 from .documentation import index_html

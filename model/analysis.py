@@ -1,42 +1,23 @@
-"""Pipeline steps of the model stage: each reads its inputs and writes one results file.
-
-File formats (stable names; displacements in body lengths, angles in radians):
-* ``optimized_coordinates.npz``: alpha (grid axis), beta_x, beta_y, beta_theta ([i2, i1]),
-  regime, parameters (JSON), and the comparison with centre of mass / mean link orientation.
-* ``fields.npz``: alpha, fields_*, curl_*, total_* for * in (original, optimized); fields
-  have shape (n, n, 3, 2) [i2, i1, row x|y|θ, component α1|α2], heights (n, n, 3).
-* ``purcell_sweep.csv``: amplitude,dx,dy,dtheta,bvi_x_original,bvi_x_optimized,
-  cbvi_x_original,cbvi_x_optimized, and a JSON summary.
-"""
+"""Pipeline steps of the model stage: each reads its inputs and writes one results file
+(formats and their readers and writers: :mod:`.formats`)."""
 
 import csv
 import io
 import json
 import sys
 import time
-import zipfile
 from pathlib import Path
 
 import numpy as np
 
 from swimgeom.derivation.numeric import numeric_swimmer
-from swimgeom.derivation.parameters import canonical, resolve
+from swimgeom.derivation.parameters import resolve
 from swimgeom.files.write import json_text, write_atomic, write_json
 
 from . import estimates, gait, purcell, se2, strokes
 from .coordinates import OptimizedCoordinates, optimize
 from .fields import Grid, original
-
-SWEEP_COLUMNS = (
-    "amplitude",
-    "dx",
-    "dy",
-    "dtheta",
-    "bvi_x_original",
-    "bvi_x_optimized",
-    "cbvi_x_original",
-    "cbvi_x_optimized",
-)
+from .formats import SWEEP_COLUMNS, save_npz
 
 
 def progress(message: str) -> None:
@@ -45,13 +26,6 @@ def progress(message: str) -> None:
 
 def swimmer_length(regime: str, params: dict) -> float:
     return float(resolve(regime, **params)["length"])
-
-
-def _save_npz(path: Path, **arrays) -> None:
-    """Write atomically (:func:`swimgeom.files.write.write_atomic`), never with pickles."""
-    buffer = io.BytesIO()
-    np.savez_compressed(buffer, **arrays)
-    write_atomic(path, buffer.getvalue())
 
 
 def run_optimize(regime: str, params: dict, grid: Grid, out: Path) -> OptimizedCoordinates:
@@ -76,7 +50,7 @@ def run_optimize(regime: str, params: dict, grid: Grid, out: Path) -> OptimizedC
         ),
         "rms_mean_orientation": float(np.sqrt(np.mean(mean_angle**2))),
     }
-    _save_npz(
+    save_npz(
         out,
         alpha=grid.axis,
         beta_x=oc.beta_x,
@@ -92,51 +66,6 @@ def run_optimize(regime: str, params: dict, grid: Grid, out: Path) -> OptimizedC
     return oc
 
 
-COORDINATE_KEYS = ("alpha", "beta_x", "beta_y", "beta_theta", "regime", "parameters")
-
-
-def read_npz(path: Path, keys: tuple[str, ...], what: str) -> dict[str, np.ndarray]:
-    """The named arrays of a results .npz, or ValueError naming the file and what is wrong."""
-    try:
-        with np.load(path, allow_pickle=False) as f:
-            missing = [k for k in keys if k not in f.files]
-            if missing:
-                raise ValueError(f"it has no {', '.join(missing)}")
-            return {k: f[k] for k in keys}
-    except FileNotFoundError:
-        raise ValueError(f"{path}: no such file (expected {what})") from None
-    except (OSError, ValueError, EOFError, zipfile.BadZipFile) as exc:
-        reason = str(exc) if "it has no" in str(exc) else "truncated or not an .npz archive"
-        raise ValueError(f"{path} is not {what}: {reason}") from None
-
-
-def read_coordinates(path: Path) -> tuple[str, dict, OptimizedCoordinates]:
-    """Optimized coordinates with the regime and resolved parameters they were made for."""
-    f = read_npz(path, COORDINATE_KEYS, "an optimized-coordinates file (swimgeom optimize)")
-    try:
-        regime = str(f["regime"])
-        params = canonical(regime, **json.loads(str(f["parameters"])))
-        axis = f["alpha"]
-        grid = Grid(len(axis), float(axis[-1]))
-        n = (len(axis), len(axis))
-        if any(f[k].shape != n for k in ("beta_x", "beta_y", "beta_theta")):
-            raise ValueError(f"β arrays are not {n[0]}×{n[1]}")
-    except (ValueError, TypeError) as exc:
-        raise ValueError(f"{path} is not a valid optimized-coordinates file: {exc}") from None
-    return regime, params, OptimizedCoordinates(grid, f["beta_x"], f["beta_y"], f["beta_theta"])
-
-
-def load_coordinates(path: Path, regime: str, params: dict) -> OptimizedCoordinates:
-    """Read optimized coordinates, refusing a file made for another regime or parameters."""
-    stored_regime, stored, coords = read_coordinates(path)
-    if stored_regime != regime or stored != canonical(regime, **params):
-        raise ValueError(
-            f"{path} was made for {stored_regime} with {json.dumps(stored, sort_keys=True)}, not "
-            f"{regime} with {json.dumps(params, sort_keys=True)}: rerun the optimize step"
-        )
-    return coords
-
-
 def run_fields(
     regime: str, params: dict, coords: OptimizedCoordinates, points: int, out: Path
 ) -> None:
@@ -145,7 +74,7 @@ def run_fields(
     a1, a2 = grid.mesh()
     orig = original(numeric, a1, a2)
     opt = coords.height_functions(numeric, a1, a2)
-    _save_npz(
+    save_npz(
         out,
         alpha=grid.axis,
         fields_original=orig.fields,

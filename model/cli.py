@@ -17,7 +17,7 @@ from swimgeom.derivation.parameters import (
 )
 from swimgeom.files.write import check_writable
 
-from . import analysis
+from . import analysis, formats
 from .fields import Grid
 from .options import amplitudes, shape_pair
 
@@ -73,7 +73,7 @@ def _optimization_grid(points: int, half_width: float) -> Grid:
 def _params_and_coordinates(args, *outputs: str):
     """Validated parameters and the optimized coordinates made for them (--coordinates)."""
     params = _params(args, *outputs)
-    return params, analysis.load_coordinates(Path(args.coordinates), args.regime, params)
+    return params, formats.load_coordinates(Path(args.coordinates), args.regime, params)
 
 
 def optimize_cmd(args) -> int:

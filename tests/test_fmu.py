@@ -19,7 +19,7 @@ from swimgeom.derivation.codegen import c_prefix, generate_c
 from swimgeom.derivation.numeric import numeric_swimmer
 from swimgeom.fmu import build as fmu_build
 from swimgeom.fmu import checks
-from swimgeom.model import analysis, gait, se2, strokes
+from swimgeom.model import analysis, formats, gait, se2, strokes
 from swimgeom.model.fields import Grid
 
 pytestmark = pytest.mark.slow  # builds and imports the FMUs
@@ -111,7 +111,7 @@ def test_purcell_in_fmpy_matches_python(built, version, regime):
 
 def test_optimized_frame_output(built):
     got = checks.simulate_purcell(built["fmi2"], 1, 1.0)
-    coords = analysis.load_coordinates(built["coords"][0], "low_re", {})
+    coords = formats.load_coordinates(built["coords"][0], "low_re", {})
     h = coords.frame(1.0, 1.0)[0]  # the Purcell square ends where it started, at (a, a)
     expected = se2.compose(np.array([got["x"], got["y"], got["theta"]]), h)
     np.testing.assert_allclose([got["x_opt"], got["y_opt"], got["theta_opt"]], expected, atol=1e-6)
@@ -130,7 +130,7 @@ def test_tables_for_another_swimmer(built, tmp_path, capfd):
     numeric = numeric_swimmer("low_re", **params)
     ref = gait.integrate(gait.original_frame(numeric), strokes.purcell_square(1.0), tol=1e-12)
     np.testing.assert_allclose([got["x"], got["y"], got["theta"]], ref.displacement, atol=1e-8)
-    h = analysis.load_coordinates(low, "low_re", params).frame(1.0, 1.0)[0]
+    h = formats.load_coordinates(low, "low_re", params).frame(1.0, 1.0)[0]
     expected = se2.compose(np.array([got["x"], got["y"], got["theta"]]), h)
     np.testing.assert_allclose([got["x_opt"], got["y_opt"], got["theta_opt"]], expected, atol=1e-6)
     capfd.readouterr()
