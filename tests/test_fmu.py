@@ -892,3 +892,20 @@ def test_a_logged_warning_returns_warning_status(built, version, capfd):
     _, _, s = _initialized_slave(built, version)
     assert exit_status(s) == 0
     s.freeInstance()
+
+
+def test_getters_follow_each_versions_state_table(built):
+    """FMI 2.0 forbids fmi2GetReal while Instantiated (its state table); FMI 3.0 allows
+    fmi3GetFloat64 there (as the 3.0 Reference FMUs do)."""
+    from fmpy.fmi1 import FMICallException
+    from fmpy.fmi2 import FMU2Slave
+    from fmpy.fmi3 import FMU3Slave
+
+    md, s2 = fmpy_instance(built["fmi2"], FMU2Slave, "s2")
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    with pytest.raises(FMICallException):
+        s2.getReal([vr["length"]])
+    s2.freeInstance()
+    _, s3 = fmpy_instance(built["fmi3"], FMU3Slave, "s3")
+    assert s3.getFloat64([vr["length"]]) == [1.0]
+    s3.freeInstance()

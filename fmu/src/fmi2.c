@@ -93,26 +93,26 @@ fmi2Status fmi2Reset(fmi2Component comp)
 
 fmi2Status fmi2GetReal(fmi2Component comp, const fmi2ValueReference vr[], size_t n, fmi2Real value[])
 {
-    BEGIN(MASK_Get, "fmi2GetReal");
+    BEGIN(MASK_fmi2Get, "fmi2GetReal");
     return RESULT(instance_get_real(c, vr, n, value));
 }
 
 fmi2Status fmi2GetInteger(fmi2Component comp, const fmi2ValueReference vr[], size_t n, fmi2Integer value[])
 {
-    BEGIN(MASK_Get, "fmi2GetInteger");
+    BEGIN(MASK_fmi2Get, "fmi2GetInteger");
     return RESULT(instance_get_integer(c, vr, n, value));
 }
 
 fmi2Status fmi2GetBoolean(fmi2Component comp, const fmi2ValueReference vr[], size_t n, fmi2Boolean value[])
 {
-    BEGIN(MASK_Get, "fmi2GetBoolean");
+    BEGIN(MASK_fmi2Get, "fmi2GetBoolean");
     (void)value;
     return RESULT(instance_unknown(c, "Boolean", vr, n));
 }
 
 fmi2Status fmi2GetString(fmi2Component comp, const fmi2ValueReference vr[], size_t n, fmi2String value[])
 {
-    BEGIN(MASK_Get, "fmi2GetString");
+    BEGIN(MASK_fmi2Get, "fmi2GetString");
     (void)value;
     return RESULT(instance_unknown(c, "String", vr, n));
 }
@@ -220,14 +220,14 @@ fmi2Status fmi2CancelStep(fmi2Component comp)
 
 fmi2Status fmi2GetStatus(fmi2Component comp, const fmi2StatusKind s, fmi2Status *value)
 {
-    BEGIN(MASK_Get, "fmi2GetStatus");
+    BEGIN(MASK_fmi2Get, "fmi2GetStatus");
     (void)s, (void)value;
     return fmi2Discard;
 }
 
 fmi2Status fmi2GetRealStatus(fmi2Component comp, const fmi2StatusKind s, fmi2Real *value)
 {
-    BEGIN(MASK_Get, "fmi2GetRealStatus");
+    BEGIN(MASK_fmi2Get, "fmi2GetRealStatus");
     if (s != fmi2LastSuccessfulTime || !value) return fmi2Discard;
     *value = c->data.time;
     return fmi2OK;
@@ -235,21 +235,21 @@ fmi2Status fmi2GetRealStatus(fmi2Component comp, const fmi2StatusKind s, fmi2Rea
 
 fmi2Status fmi2GetIntegerStatus(fmi2Component comp, const fmi2StatusKind s, fmi2Integer *value)
 {
-    BEGIN(MASK_Get, "fmi2GetIntegerStatus");
+    BEGIN(MASK_fmi2Get, "fmi2GetIntegerStatus");
     (void)c, (void)s, (void)value;
     return fmi2Discard;
 }
 
 fmi2Status fmi2GetBooleanStatus(fmi2Component comp, const fmi2StatusKind s, fmi2Boolean *value)
 {
-    BEGIN(MASK_Get, "fmi2GetBooleanStatus");
+    BEGIN(MASK_fmi2Get, "fmi2GetBooleanStatus");
     (void)c, (void)s, (void)value;
     return fmi2Discard;
 }
 
 fmi2Status fmi2GetStringStatus(fmi2Component comp, const fmi2StatusKind s, fmi2String *value)
 {
-    BEGIN(MASK_Get, "fmi2GetStringStatus");
+    BEGIN(MASK_fmi2Get, "fmi2GetStringStatus");
     (void)c, (void)s, (void)value;
     return fmi2Discard;
 }

@@ -116,7 +116,7 @@ fmi3Status fmi3Reset(fmi3Instance instance)
 fmi3Status fmi3GetFloat64(fmi3Instance instance, const fmi3ValueReference vr[], size_t n, fmi3Float64 values[],
                           size_t nv)
 {
-    BEGIN(MASK_Get, "fmi3GetFloat64");
+    BEGIN(MASK_fmi3Get, "fmi3GetFloat64");
     if (scalar_count(c, n, nv) != 0) return fmi3Error;
     return RESULT(instance_get_real(c, vr, n, values));
 }
@@ -131,7 +131,7 @@ fmi3Status fmi3SetFloat64(fmi3Instance instance, const fmi3ValueReference vr[], 
 
 fmi3Status fmi3GetInt32(fmi3Instance instance, const fmi3ValueReference vr[], size_t n, fmi3Int32 values[], size_t nv)
 {
-    BEGIN(MASK_Get, "fmi3GetInt32");
+    BEGIN(MASK_fmi3Get, "fmi3GetInt32");
     if (scalar_count(c, n, nv) != 0) return fmi3Error;
     return RESULT(instance_get_integer(c, vr, n, values));
 }
@@ -149,7 +149,7 @@ fmi3Status fmi3SetInt32(fmi3Instance instance, const fmi3ValueReference vr[], si
     fmi3Status fmi3Get##Type(fmi3Instance instance, const fmi3ValueReference vr[], size_t n, CType values[],         \
                              size_t nv)                                                                               \
     {                                                                                                                 \
-        BEGIN(MASK_Get, "fmi3Get" #Type);                                                                             \
+        BEGIN(MASK_fmi3Get, "fmi3Get" #Type);                                                                             \
         (void)values, (void)nv;                                                                                       \
         return RESULT(instance_unknown(c, #Type, vr, n));                                                             \
     }                                                                                                                 \
@@ -174,7 +174,7 @@ NO_VARIABLES(String, fmi3String)
 fmi3Status fmi3GetBinary(fmi3Instance instance, const fmi3ValueReference vr[], size_t n, size_t sizes[],
                          fmi3Binary values[], size_t nv)
 {
-    BEGIN(MASK_Get, "fmi3GetBinary");
+    BEGIN(MASK_fmi3Get, "fmi3GetBinary");
     (void)sizes, (void)values, (void)nv;
     return RESULT(instance_unknown(c, "Binary", vr, n));
 }
@@ -189,7 +189,7 @@ fmi3Status fmi3SetBinary(fmi3Instance instance, const fmi3ValueReference vr[], s
 
 fmi3Status fmi3GetClock(fmi3Instance instance, const fmi3ValueReference vr[], size_t n, fmi3Clock values[])
 {
-    BEGIN(MASK_Get, "fmi3GetClock");
+    BEGIN(MASK_fmi3Get, "fmi3GetClock");
     (void)values;
     return RESULT(instance_unknown(c, "Clock", vr, n));
 }

@@ -21,7 +21,10 @@ typedef enum {
 
 #define INITIALIZED (StepComplete | EventMode | ContinuousTimeMode)
 #define ANY_STATE (Instantiated | InitializationMode | INITIALIZED | Terminated | Failed)
-#define MASK_Get ANY_STATE
+/* getters: FMI 2.0's state tables exclude Instantiated (nothing is computed before
+ * initialization); FMI 3.0 allows it, as the 3.0 Reference FMUs do */
+#define MASK_fmi2Get (InitializationMode | INITIALIZED | Terminated | Failed)
+#define MASK_fmi3Get ANY_STATE
 #define MASK_SetParameter (Instantiated | InitializationMode)
 #define MASK_SetInput (Instantiated | InitializationMode | INITIALIZED)
 #define MASK_EnterInitializationMode Instantiated
