@@ -1,0 +1,115 @@
+"""Mutation run for the hand-written FMU core, fmu/src/swimmer.c (issue 15). Not part of
+.ci/run: a full run is hours here. Prints every surviving mutant; asserts nothing.
+
+Each mutant changes one thing in code (never in comments or strings): a numeric literal
+(0 ↔ 1, otherwise ×2 — so π/8 becomes π/16 and a tolerance bound moves), or an operator
+(+ ↔ −, * ↔ /, < ↔ <=, > ↔ >=, == ↔ !=, && ↔ ||). The FMU tests build the FMU from fmu/src
+themselves, so a mutant is killed when the selected tests fail (or time out) with it. The file
+is restored after every mutant, also on Ctrl-C.
+
+    uv run python benchmarks/mutation_c.py [--sample N] [--seed S] [--tests PYTEST_K]
+"""
+
+import argparse
+import random
+import re
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+SOURCE = ROOT / "fmu" / "src" / "swimmer.c"
+DEFAULT_TESTS = "not sanitizers and not leak and not wine and not rebuild and not identical_bytes"
+_TOKEN = re.compile(
+    r"(?P<keep>->|\+\+|--|\w+\[)"  # member access, increments: not mutated
+    r"|(?P<number>(?<![\w.])\d+\.?\d*(?:e[-+]?\d+)?(?![\w.]))"
+    r"|(?P<op>&&|\|\||<=|>=|==|!=|[-+*/<>])"
+)
+_SWAP = {
+    "+": "-", "-": "+", "*": "/", "/": "*", "<": "<=", "<=": "<", ">": ">=", ">=": ">",
+    "==": "!=", "!=": "==", "&&": "||", "||": "&&",
+}  # fmt: skip
+
+
+def _code_spans(text: str):
+    """(start, end) of the text outside comments, strings and preprocessor lines."""
+    skip = re.compile(
+        r"/\*.*?\*/|//[^\n]*|\"(?:\\.|[^\"\\])*\"|'(?:\\.|[^'\\])*'|^\s*#[^\n]*", re.S | re.M
+    )
+    pos = 0
+    for m in skip.finditer(text):
+        yield pos, m.start()
+        pos = m.end()
+    yield pos, len(text)
+
+
+def mutants(text: str) -> list[tuple[int, int, str, str]]:
+    """(start, end, old, new) for every mutable token."""
+    out = []
+    for a, b in _code_spans(text):
+        for m in _TOKEN.finditer(text, a, b):
+            old = m.group()
+            if m.lastgroup == "keep":
+                continue
+            if m.lastgroup == "number":
+                value = float(old)
+                doubled = str(2 * int(old)) if old.isdigit() else repr(2 * value)
+                new = "1" if value == 0 else "0" if value == 1 else doubled
+            else:
+                before = text[: m.start()].rstrip()
+                unary = before[-1:] in "(,=!&|<>?:+-*/[{;" or before.endswith(("return", "sizeof"))
+                if old in "-*" and unary:
+                    continue  # unary minus or a dereference, not an operator
+                if old == "*" and re.match(r"\s*\w+\s*[,;)=\[]", text[m.end() :]) and re.search(
+                    r"\b(double|int|char|void|SwimmerData|TrigCache|swimmer_logger)\s*$",
+                    text[: m.start()],
+                ):
+                    continue  # a declaration's pointer star
+                new = _SWAP[old]
+            out.append((m.start(), m.end(), old, new))
+    return out
+
+
+def killed(tests: str, timeout: float) -> tuple[bool, str]:
+    command = [sys.executable, "-m", "pytest", "-x", "-q", "-p", "no:cacheprovider"]
+    command += ["tests/test_fmu.py", "-k", tests]
+    try:
+        out = subprocess.run(command, cwd=ROOT, capture_output=True, text=True, timeout=timeout)
+    except subprocess.TimeoutExpired:
+        return True, "timeout"
+    return out.returncode != 0, (out.stdout.strip().splitlines() or ["?"])[-1]
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    p.add_argument("--sample", type=int, default=0, help="random mutants to run (0: all)")
+    p.add_argument("--seed", type=int, default=1)
+    p.add_argument("--tests", default=DEFAULT_TESTS, help="pytest -k expression")
+    p.add_argument("--timeout", type=float, default=600.0, help="seconds per mutant")
+    args = p.parse_args()
+    original = SOURCE.read_text()
+    todo = mutants(original)
+    if args.sample:
+        todo = sorted(random.Random(args.seed).sample(todo, min(args.sample, len(todo))))
+    print(f"{len(mutants(original))} mutants in {SOURCE.relative_to(ROOT)}; running {len(todo)}")
+    survivors, t0 = [], time.perf_counter()
+    try:
+        for i, (a, b, old, new) in enumerate(todo, 1):
+            SOURCE.write_text(original[:a] + new + original[b:])
+            line = original.count("\n", 0, a) + 1
+            dead, summary = killed(args.tests, args.timeout)
+            where = f"line {line}: {old!r} → {new!r}"
+            print(f"[{i}/{len(todo)}] {'killed ' if dead else 'SURVIVED'} {where} ({summary})")
+            if not dead:
+                survivors.append(where + ": " + original.splitlines()[line - 1].strip())
+    finally:
+        SOURCE.write_text(original)
+    elapsed = time.perf_counter() - t0
+    print(f"\n{len(todo) - len(survivors)} of {len(todo)} killed in {elapsed:.0f} s")
+    for s in survivors:
+        print("survivor", s)
+
+
+if __name__ == "__main__":
+    main()
