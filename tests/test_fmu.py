@@ -109,12 +109,20 @@ def test_purcell_in_fmpy_matches_python(built, version, regime):
     np.testing.assert_allclose([got["x"], got["y"], got["theta"]], ref, atol=1e-8)
 
 
-def test_optimized_frame_output(built):
-    got = checks.simulate_purcell(built["fmi2"], 1, 1.0)
-    coords = formats.load_coordinates(built["coords"][0], "low_re", {})
+@pytest.mark.parametrize("table", [0, 1, 2], ids=["low_re", "high_re", "high_re_pf"])
+def test_optimized_frame_output(built, table):
+    """Each regime and added mass reads its own β table, and the frame is rotated with θ
+    (a start orientation, since a Purcell cycle hardly rotates)."""
+    regime, params = fmu_build.TABLE_CASES[table]
+    start = {"theta_start": 0.7, "x_start": 0.2}
+    if "added_mass" in params:
+        start["added_mass"] = 2
+    got = checks.simulate_purcell(built["fmi2"], 1 if regime == "low_re" else 2, 1.0, **start)
+    coords = formats.load_coordinates(built["coords"][table], regime, params)
     h = coords.frame(1.0, 1.0)[0]  # the Purcell square ends where it started, at (a, a)
     expected = se2.compose(np.array([got["x"], got["y"], got["theta"]]), h)
     np.testing.assert_allclose([got["x_opt"], got["y_opt"], got["theta_opt"]], expected, atol=1e-6)
+    assert abs(got["theta"]) > 0.5  # the rotation part of the frame is exercised
 
 
 def test_tables_for_another_swimmer(built, tmp_path, capfd):
