@@ -117,12 +117,18 @@ def test_optimized_frame_output(built, table):
     start = {"theta_start": 0.7, "x_start": 0.2}
     if "added_mass" in params:
         start["added_mass"] = 2
-    got = checks.simulate_purcell(built["fmi2"], 1 if regime == "low_re" else 2, 1.0, **start)
+    values = {"regime": 1 if regime == "low_re" else 2, "gait": 1, **start}
+    # stop at t = 0.3, on the edge from (1, −1) to (−1, −1): an asymmetric shape, so β_θ ≠ 0
+    r = fmpy.simulate_fmu(str(built["fmi2"]), start_values=values, stop_time=0.3, step_size=0.05)
+    got = {k: float(r[k][-1]) for k in ("x", "y", "theta", "x_opt", "y_opt", "theta_opt")}
+    shape = (float(r["alpha1"][-1]), float(r["alpha2"][-1]))
+    np.testing.assert_allclose(shape, (0.6, -1.0), atol=1e-12)
     coords = formats.load_coordinates(built["coords"][table], regime, params)
-    h = coords.frame(1.0, 1.0)[0]  # the Purcell square ends where it started, at (a, a)
+    h = coords.frame(*shape)[0]
+    assert abs(h[2]) > 0.05  # the frame's own rotation is exercised
     expected = se2.compose(np.array([got["x"], got["y"], got["theta"]]), h)
     np.testing.assert_allclose([got["x_opt"], got["y_opt"], got["theta_opt"]], expected, atol=1e-6)
-    assert abs(got["theta"]) > 0.5  # the rotation part of the frame is exercised
+    assert abs(got["theta"]) > 0.5  # and the world rotation
 
 
 def test_tables_for_another_swimmer(built, tmp_path, capfd):
@@ -702,6 +708,25 @@ def test_fmu_is_exact_at_extreme_lengths(built, regime):
         got = checks.simulate_purcell(built["fmi2"], regime, 1.0, length=length)
         np.testing.assert_allclose(got["x"] / length, unit["x"], rtol=1e-10)
         np.testing.assert_allclose(got["theta"], unit["theta"], rtol=1e-10, atol=1e-12)
+
+
+@pytest.mark.parametrize("version", ["fmi2", "fmi3"])
+def test_span_bounds_are_inclusive_and_the_piece_budget_exact(built, version, capfd):
+    """The ends of every parameter span are accepted; a Purcell step spanning 2e5 corners
+    (quarter periods) is refused although it is only 5e4 periods."""
+    from fmpy.fmi1 import FMICallException
+
+    for values in ({"length": 1e-60}, {"length": 1e60}, {"aspect_ratio": 1e12, "regime": 2}):
+        _, _, s = _initialized_slave(built, version, **values)
+        s.exitInitializationMode()
+        s.freeInstance()
+    _, _, s = _initialized_slave(built, version, gait=1, gait_period=2e-5)
+    s.exitInitializationMode()
+    capfd.readouterr()
+    with pytest.raises(FMICallException):
+        s.doStep(currentCommunicationPoint=0.0, communicationStepSize=1.0)
+    assert "would take 2e+05 gait corners in one step" in capfd.readouterr().out
+    s.freeInstance()
 
 
 def test_fmu_parameter_spans_are_the_python_ones(built, capfd):
