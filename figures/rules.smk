@@ -1,6 +1,6 @@
 rule fig1_model:
     input:
-        code="figures/common.py",
+        code=SOURCES["figures"],
         shapes="results/low_re/swimmer_shapes.json",
     output:
         report(
@@ -21,7 +21,7 @@ rule fig1_model:
 
 rule fig2_connection_fields:
     input:
-        code="figures/common.py",
+        code=SOURCES["figures"],
         fields=expand("results/{regime}/fields.npz", regime=REGIMES),
     output:
         report(
@@ -42,7 +42,7 @@ rule fig2_connection_fields:
 
 rule fig3_theta_height:
     input:
-        code="figures/common.py",
+        code=SOURCES["figures"],
         fields=expand("results/{regime}/fields.npz", regime=REGIMES),
     output:
         report(
@@ -63,7 +63,7 @@ rule fig3_theta_height:
 
 rule fig4_optimized_shapes:
     input:
-        code="figures/common.py",
+        code=SOURCES["figures"],
         shapes=expand("results/{regime}/swimmer_shapes.json", regime=REGIMES),
     output:
         report(
@@ -84,7 +84,7 @@ rule fig4_optimized_shapes:
 
 rule fig5_optimized_fields:
     input:
-        code="figures/common.py",
+        code=SOURCES["figures"],
         fields=expand("results/{regime}/fields.npz", regime=REGIMES),
     output:
         report(
@@ -105,7 +105,7 @@ rule fig5_optimized_fields:
 
 rule fig6_purcell:
     input:
-        code="figures/common.py",
+        code=SOURCES["figures"],
         fields=["results/low_re/fields.npz"],
         sweeps=expand("results/{regime}/purcell_sweep.csv", regime=REGIMES),
         summaries=expand("results/{regime}/summary.json", regime=REGIMES),
@@ -130,7 +130,7 @@ rule fig6_purcell:
 
 rule fig9_added_mass:
     input:
-        code="figures/common.py",
+        code=SOURCES["figures"],
         fields=[
             "results/high_re/fields.npz",
             "results/high_re_potential_flow/fields.npz",
@@ -154,7 +154,7 @@ rule fig9_added_mass:
 
 rule fig7_optimal_stroke:
     input:
-        code="figures/common.py",
+        code=SOURCES["figures"],
         fields="results/low_re/fields.npz",
         strokes="results/low_re/optimal_strokes.json",
     output:
@@ -176,7 +176,7 @@ rule fig7_optimal_stroke:
 
 rule fig8_high_re_optimal:
     input:
-        code="figures/common.py",
+        code=SOURCES["figures"],
         fields="results/high_re/fields.npz",
         strokes="results/high_re/optimal_strokes.json",
     output:

@@ -7,7 +7,7 @@ rule fmu_build:
             "results/{case}/optimized_coordinates.npz",
             case=["low_re", "high_re", "high_re_potential_flow"],
         ),
-        code=SOURCES["fmu"] + glob.glob("fmu/src/*.[ch]"),
+        code=SOURCES["fmu_build"] + glob.glob("fmu/src/*.[ch]"),
     output:
         fmi2="results/fmu/ThreeLinkSwimmer.fmu",
         fmi3="results/fmu/ThreeLinkSwimmer-fmi3.fmu",
@@ -26,7 +26,7 @@ rule fmu_check:
     input:
         fmi2="results/fmu/ThreeLinkSwimmer.fmu",
         fmi3="results/fmu/ThreeLinkSwimmer-fmi3.fmu",
-        code=SOURCES["fmu"],
+        code=SOURCES["fmu_check"],
     output:
         "results/fmu/checks.json",
     log:

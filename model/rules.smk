@@ -2,7 +2,7 @@ rule optimize_coordinates:
     input:
         # codegen caches the generated numpy module (written here too); model steps load it
         derived=lambda w: f"results/codegen/swimgeom_{case_regime(w)}.py",
-        code=SOURCES["derivation"] + SOURCES["model"],
+        code=SOURCES["model"],
     output:
         "results/{case}/optimized_coordinates.npz",
     log:
@@ -24,7 +24,7 @@ rule optimize_coordinates:
 rule fields:
     input:
         coordinates="results/{case}/optimized_coordinates.npz",
-        code=SOURCES["derivation"] + SOURCES["model"],
+        code=SOURCES["model"],
     output:
         "results/{case}/fields.npz",
     log:
@@ -45,7 +45,7 @@ rule fields:
 rule swimmer_shapes:
     input:
         coordinates="results/{case}/optimized_coordinates.npz",
-        code=SOURCES["derivation"] + SOURCES["model"],
+        code=SOURCES["model"],
     output:
         "results/{case}/swimmer_shapes.json",
     log:
@@ -66,7 +66,7 @@ rule swimmer_shapes:
 rule purcell_sweep:
     input:
         coordinates="results/{case}/optimized_coordinates.npz",
-        code=SOURCES["derivation"] + SOURCES["model"],
+        code=SOURCES["model"],
     output:
         csv="results/{case}/purcell_sweep.csv",
         summary="results/{case}/summary.json",
@@ -90,7 +90,7 @@ rule purcell_sweep:
 rule optimal_strokes:
     input:
         coordinates="results/{case}/optimized_coordinates.npz",
-        code=SOURCES["derivation"] + SOURCES["model"],
+        code=SOURCES["model"],
     output:
         "results/{case}/optimal_strokes.json",
     log:

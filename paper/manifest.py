@@ -12,7 +12,7 @@ from pathlib import Path
 from swimgeom.files import provenance
 from swimgeom.files.write import write_atomic
 
-paths = sorted(set(snakemake.input))
+paths = sorted(set(snakemake.input) - set(snakemake.input.code))  # the results, not the code
 bad = {p: why for p in paths if (why := provenance.problem(Path(p))) is not None}
 if bad:
     listing = "; ".join(f"{p}: {why}" for p, why in bad.items())

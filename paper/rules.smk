@@ -14,6 +14,7 @@ SUMMARY_CASES = ["low_re", "high_re", "high_re_potential_flow"]
 
 rule numbers:
     input:
+        code=SOURCES["paper"],
         summaries=expand("results/{case}/summary.json", case=SUMMARY_CASES),
         coordinates=expand(
             "results/{case}/optimized_coordinates.npz", case=SUMMARY_CASES
@@ -37,6 +38,7 @@ rule paper:
     input:
         source="paper/paper.typ",
         bibliography="paper/references.bib",
+        code=SOURCES["paper"],
         numbers="results/paper/numbers.json",
         figures=expand("results/figures/{fig}.png", fig=FIGURES),
     output:
@@ -69,6 +71,7 @@ rule manifest:
         "results/paper/paper.pdf",
         "results/fmu/ThreeLinkSwimmer.fmu",
         "results/fmu/ThreeLinkSwimmer-fmi3.fmu",
+        code=SOURCES["paper"],
     output:
         "results/MANIFEST.sha256",
     log:

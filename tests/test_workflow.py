@@ -18,6 +18,7 @@ pytestmark = pytest.mark.slow  # the Snakemake workflow end to end
 ROOT = Path(__file__).resolve().parents[1]
 SOURCES = [
     "Snakefile",
+    "cli",
     "config",
     "workflow",
     "derivation",

@@ -1,5 +1,7 @@
 import glob
 
+from swimgeom.workflow.sources import closure
+
 # Cases the model stage runs: the two regimes of the paper, plus the potential-flow variant of
 # the high-Re added mass for the comparison figure. Each case is (regime, parameters).
 CASES = {
@@ -28,9 +30,14 @@ def case_flags(wildcards):
     return " ".join(f"--param {k}={v}" for k, v in sorted(params.items()))
 
 
-# Python sources of each stage: inputs of the rules that run them, so a code change reruns
-# exactly what it affects (shell rules calling the `swimgeom` CLI are otherwise blind to it).
+# The Python files each step's code imports: inputs of the rules that run them, so a code
+# change reruns exactly what it affects (rules calling the `swimgeom` CLI are otherwise blind
+# to it; script rules see only their own script).
 SOURCES = {
-    stage: sorted(glob.glob(f"{stage}/*.py"))
-    for stage in ("derivation", "model", "figures", "fmu")
+    "derivation": closure("swimgeom.derivation.cli"),
+    "model": closure("swimgeom.model.cli"),
+    "fmu_build": closure("swimgeom.fmu.build"),
+    "fmu_check": closure("swimgeom.fmu.checks"),
+    "figures": closure("swimgeom.figures.common"),
+    "paper": closure("swimgeom.files.provenance", "swimgeom.derivation.parameters"),
 }

@@ -1,0 +1,22 @@
+"""The rules' code inputs: the files each step's code imports, and no others."""
+
+from swimgeom.workflow.sources import closure
+
+
+def test_each_step_depends_on_what_it_imports():
+    model = closure("swimgeom.model.cli")
+    figures = closure("swimgeom.figures.common")
+    fmu_build = closure("swimgeom.fmu.build")
+    for files in (model, figures, fmu_build, closure("swimgeom.derivation.cli")):
+        assert "files/write.py" in files  # every step writes through it
+    assert "model/formats.py" in fmu_build  # the FMU reads the coordinates through it
+    assert "model/analysis.py" not in fmu_build
+    assert "derivation/cli.py" in model  # model steps parse --param with it
+    assert "derivation/cli.py" not in figures  # a CLI help text does not redraw figures
+    assert not [f for f in figures if f.startswith("model/")]
+
+
+def test_relative_and_lazy_imports_are_followed():
+    files = closure("swimgeom.derivation.cli")
+    assert "derivation/codegen.py" in files  # imported inside a function
+    assert "derivation/trigpoly.py" in files  # reached through relative imports
