@@ -942,3 +942,33 @@ def test_getters_follow_each_versions_state_table(built):
     _, s3 = fmpy_instance(built["fmi3"], FMU3Slave, "s3")
     assert s3.getFloat64([vr["length"]]) == [1.0]
     s3.freeInstance()
+
+
+def test_model_exchange_event_reports_when_it_moves_the_shape(built):
+    """At a time event the shape is put back on the built-in gait; newDiscreteStates says
+    valuesOfContinuousStatesChanged exactly when that moved either joint angle."""
+    from ctypes import c_double
+
+    from fmpy.fmi2 import FMU2Model
+
+    _, m = fmpy_instance(built["fmi2"], FMU2Model, "m")
+    m.setupExperiment(startTime=0.0)
+    m.enterInitializationMode()
+    m.exitInitializationMode()
+    assert m.newDiscreteStates()[3] is False  # initialization already put it on the gait
+    m.enterContinuousTimeMode()
+    m.setTime(0.25)  # the square's second corner, (a, −a): the two joints differ there
+    x = (c_double * 5)(1.0, -1.0, 0.0, 0.0, 0.0)
+    m.setContinuousStates(x, 5)
+    m.enterEventMode()
+    assert m.newDiscreteStates()[3] is False  # on the gait: nothing moved
+    m.enterContinuousTimeMode()
+    for joint in (0, 1):
+        off = (c_double * 5)(*x)
+        off[joint] += 1e-3  # one joint drifted off the gait, the other exactly on it
+        m.setContinuousStates(off, 5)
+        m.enterEventMode()
+        assert m.newDiscreteStates()[3] is True, joint
+        m.enterContinuousTimeMode()
+        m.setContinuousStates(x, 5)
+    m.freeInstance()
