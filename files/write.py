@@ -62,7 +62,7 @@ def write_atomic(path: Path, data: bytes | str, record: bool = True) -> Path:
     try:
         with os.fdopen(fd, "wb") as f:
             f.write(blob)
-        os.chmod(tmp, 0o666 & ~_umask())  # mkstemp makes 0600
+        os.chmod(tmp, 0o666 & ~_UMASK)  # mkstemp makes 0600
         os.replace(tmp, real)
     except BaseException as exc:
         try:
@@ -79,10 +79,13 @@ def write_atomic(path: Path, data: bytes | str, record: bool = True) -> Path:
     return real
 
 
-def _umask() -> int:
-    mask = os.umask(0)
+def _read_umask() -> int:
+    mask = os.umask(0)  # the only way to read it is to set it: once, at import
     os.umask(mask)
     return mask
+
+
+_UMASK = _read_umask()
 
 
 def json_text(obj, indent: int | None = 2, sort_keys: bool = True) -> str:

@@ -84,6 +84,7 @@ def run_checks(fmus: list[Path], out: Path, amplitude: float = 1.0) -> dict:
     failures = []
     references = {}  # the Python cycle once per regime and parameters (both FMUs share them)
     for fmu in fmus:
+        before = len(failures)
         problems = validate_fmu(str(fmu))
         ok, _ = fmutool_check(fmu)
         sims = {}
@@ -103,17 +104,16 @@ def run_checks(fmus: list[Path], out: Path, amplitude: float = 1.0) -> dict:
                 if err > tol:
                     failures.append(f"{fmu.name} {key}: Purcell displacement differs by {err:.3g}")
         report[fmu.name] = {"validate_fmu": problems, "fmutool_check": ok, "purcell": sims}
-        worst = max(v["max_abs_difference"] for v in sims.values())
-        verdict = "ok" if ok and not problems and worst <= 1e-7 else "FAILED"
-        print(
-            f"{fmu}: {verdict} — validate_fmu {len(problems)} problems, fmutool "
-            f"{'ok' if ok else 'failed'}, Purcell cycle within {worst:.2g} of Python "
-            f"({', '.join(sims)})"
-        )
         if problems:
             failures.append(f"{fmu.name}: fmpy.validate_fmu: {problems}")
         if not ok:
             failures.append(f"{fmu.name}: fmutool -check failed")
+        worst = max(v["max_abs_difference"] for v in sims.values())
+        print(  # the verdict is the failures list's, so the two cannot disagree
+            f"{fmu}: {'ok' if len(failures) == before else 'FAILED'} — validate_fmu "
+            f"{len(problems)} problems, fmutool {'ok' if ok else 'failed'}, Purcell cycle within "
+            f"{worst:.2g} of Python ({', '.join(sims)})"
+        )
     write_json(out, report)
     if failures:
         raise RuntimeError("; ".join(failures))

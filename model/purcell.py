@@ -109,11 +109,15 @@ def bvi(coords, numeric, a: float, length: float, tol: float = 1e-13) -> tuple[f
             (-a * ones, s, 0, 1),
             (s, a * ones, 1, 0),
         ]
+        hf = coords.height_functions(  # all four sides in one evaluation
+            numeric, np.concatenate([x[0] for x in sides]), np.concatenate([x[1] for x in sides])
+        )
         line = rim = 0.0
-        for a1, a2, d1, d2 in sides:
-            hf = coords.height_functions(numeric, a1, a2)
-            line += float(w @ (hf.fields[:, 0, 0] * d1 + hf.fields[:, 0, 1] * d2))
-            rim -= float(w @ hf.curl[:, 0])
+        for k, (_, _, d1, d2) in enumerate(sides):
+            side = slice(k * len(s), (k + 1) * len(s))
+            fx = hf.fields[side, 0]
+            line += float(w @ (fx[:, 0] * d1 + fx[:, 1] * d2))
+            rim -= float(w @ hf.curl[side, 0])
         here = np.array([line, rim]) / length
         if previous is not None and np.max(np.abs(here - previous)) < tol:
             return float(here[0]), float(here[1])
