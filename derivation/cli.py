@@ -62,6 +62,8 @@ def inspect(args: argparse.Namespace) -> int:
     # substitute only the symbols the given parameters determine; the rest stay symbolic
     given = {n for name in params for n in DETERMINES[name]}
     values = {s: v for s, v in d.parameter_values().items() if s.name in given}
+    if args.regime == "high_re" and "a" not in given:  # the paper's links: a = L
+        values[d.symbols["a"]] = d.symbols["L"]
     show = printer(args.format)
     entries = (
         [entry_index(args.entry)] if args.entry else [(i, j) for i in range(3) for j in range(2)]

@@ -15,6 +15,7 @@ Layouts (row-major): A[6] is 3×2 (rows x, y, θ; columns α1, α2), ξ = −A �
 import sympy as sp
 from sympy.printing.numpy import NumPyPrinter
 
+from . import tensors
 from .parameters import SYMBOL_MEANING
 
 N_BASE = 11  # D, N_A (6), N_M (4)
@@ -63,8 +64,10 @@ def generate_numpy(derivation) -> str:
 
     Functions ``f(alpha1, alpha2, p)``, ``p`` the symbol values by name (floats), arrays
     broadcast: ``base`` → [D, N_A (6)], ``pieces`` → [D, N_A, N_M (4)] and their ∂/∂α1, ∂/∂α2
-    (33), ``link_poses`` → (x, y, θ) of each link (9), ``omega`` → Ω row-major (25). Not cached
-    here: :func:`swimgeom.derivation.numeric.evaluator_source` caches it.
+    (33), ``link_poses`` → (x, y, θ) of each link (9), ``omega`` → Ω row-major (25),
+    ``link_jacobians`` → J₁, J₂, J₃ (3×5 each, row-major) and their ∂/∂α1, ∂/∂α2 (135); high Re
+    also ``body_inertia`` → the diagonal of one link's own inertia (3). Not cached here:
+    :func:`swimgeom.derivation.numeric.evaluator_source` caches it.
     """
     pieces = derivation.closed_form.pieces()
     shape = derivation.shape
@@ -80,7 +83,24 @@ def generate_numpy(derivation) -> str:
         _numpy_function(
             "omega", "Ω = Σ JᵀTJ (5×5, row-major; ξ first).", list(derivation.omega), shape
         ),
+        _numpy_function(
+            "link_jacobians",
+            "J of links 1, 2, 3 (3×5 each; ξ_link = J [ξ; ṙ]), then ∂/∂α1, ∂/∂α2.",
+            [e for a in (None, *shape) for j in derivation.link_jacobians for e in _d(j, a)],
+            shape,
+        ),
     ]
+    if derivation.regime == "high_re":
+        s = derivation.symbols
+        inertia = tensors.ellipse_body_inertia(s["a"], s["b"], s["rho_b"])
+        functions.append(
+            _numpy_function(
+                "body_inertia",
+                "diag(m, m, I) of one link's own body.",
+                list(inertia.diagonal()),
+                shape,
+            )
+        )
     body = "\n\n\n".join(functions)
     return f'''"""{_generated_by(derivation)}
 
@@ -96,6 +116,11 @@ N_BASE = {N_BASE}
 
 {body}
 '''
+
+
+def _d(matrix: sp.Matrix, variable) -> list[sp.Expr]:
+    """Entries of a matrix (row-major), differentiated by ``variable`` unless it is None."""
+    return list(matrix if variable is None else matrix.diff(variable))
 
 
 def _trig_symbols(exprs: list[sp.Expr], shape) -> list[sp.Expr]:
@@ -133,10 +158,8 @@ def split_coefficients(exprs: list[sp.Expr], shape) -> tuple[list[sp.Expr], list
 def _c_statements(temps, reduced, out: str) -> list[str]:
     lines = [f"    const double {t} = {sp.ccode(v, standard='c99')};" for t, v in temps]
     return lines + [
-        f"    {out}[{i}] = {sp.ccode(v, standard='c99')};"
-        for i, v in enumerate(reduced)
+        f"    {out}[{i}] = {sp.ccode(v, standard='c99')};" for i, v in enumerate(reduced)
     ]
-
 
 
 def generate_c(derivation) -> tuple[str, str]:

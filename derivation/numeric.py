@@ -71,7 +71,8 @@ def _scales(regime: str, values: dict[str, float]) -> tuple[dict[str, float], fl
     if regime == "low_re":
         return {"L": 1.0, "k": 1.0, "r": values["r"]}, L, values["k"] * L**3
     rho = values["rho"]
-    hat = {"L": 1.0, "b": values["b"] / L, "rho": 1.0, "rho_b": values["rho_b"] / rho}
+    hat = {"L": 1.0, "a": values["a"] / L, "b": values["b"] / L, "rho": 1.0}
+    hat["rho_b"] = values["rho_b"] / rho
     return {**hat, "kappa": values["kappa"]}, L, rho * L**4
 
 
@@ -153,6 +154,24 @@ class NumericSwimmer:
         """(x, y, θ) of each link centre in the middle-link frame, shape (..., 3 links, 3)."""
         p = self._call("link_poses", alpha1, alpha2)
         return p.reshape(*p.shape[:-1], 3, 3) * np.array([self._length, self._length, 1.0])
+
+    def link_jacobians(self, alpha1, alpha2) -> tuple[np.ndarray, np.ndarray]:
+        """J of each link (..., 3 links, 3, 5), ξ_link = J [ξ; ṙ] in the link's frame, and
+        ∂J/∂α (..., 2, 3, 3, 5)."""
+        p = self._call("link_jacobians", alpha1, alpha2)
+        p = p.reshape(*p.shape[:-1], 3, 3, 3, 5)
+        out = np.array([self._length, self._length, 1.0])[:, None]
+        cols = np.array([self._length, self._length, 1.0, 1.0, 1.0])
+        p = p * (out / cols)
+        return p[..., 0, :, :, :], p[..., 1:, :, :, :]
+
+    def body_inertia(self) -> np.ndarray:
+        """diag(m, m, I) of one link's own body (high Re): m = ρ_b π a b, I = m (a² + b²)/4."""
+        if self.regime != "high_re":
+            raise ValueError("body_inertia is a high-Re quantity")
+        p = self._call("body_inertia", 0.0, 0.0)
+        rho, L = self.values["rho"], self._length
+        return p * rho * np.array([L**2, L**2, L**4])
 
     def omega(self, alpha1, alpha2) -> np.ndarray:
         """Ω = Σ JᵢᵀTᵢJᵢ, shape (..., 5, 5): drag (low Re) or mass (high Re) matrix, (ξ, ṙ)."""

@@ -27,6 +27,7 @@ class Parameter:
     description: str
     minimum: float | None = None  # exclusive lower bound for numbers
     choices: tuple[str, ...] = ()
+    integer: bool = False
     #: inclusive range in which results are representable (evaluation is nondimensional, so A
     #: is exact at any scale; the bound keeps the metric's energy scale and r³, b⁻⁴ finite)
     span: tuple[float, float] = (1e-60, 1e60)
@@ -44,6 +45,8 @@ class Parameter:
             raise ParameterError(f"parameter {self.name}={value!r} is not a number") from None
         if not math.isfinite(number):
             raise ParameterError(f"parameter {self.name}={value!r} must be finite")
+        if self.integer and number != int(number):
+            raise ParameterError(f"parameter {self.name}={value!r} must be an integer")
         if self.minimum is not None and not number > self.minimum:
             raise ParameterError(f"parameter {self.name}={value!r} must be > {self.minimum:g}")
         lo, hi = self.span
@@ -90,9 +93,36 @@ PARAMETERS: dict[str, dict[str, Parameter]] = {
                 "added_mass",
                 "paper",
                 "",
-                "rotational added mass: paper ρ(a²−b²)², potential_flow ρπ(a²−b²)²/8, "
-                "none = floating snake (no added mass at all)",
+                "rotational added mass of hydrodynamics=paper: paper ρ(a²−b²)², "
+                "potential_flow ρπ(a²−b²)²/8, none = floating snake (no added mass at all)",
                 choices=("paper", "potential_flow", "none"),
+            ),
+            Parameter(
+                "hydrodynamics",
+                "paper",
+                "",
+                "paper: each link alone, closed form; coupled: 2D potential flow round all three "
+                "ellipses (boundary-integral solver); decoupled: the coupled model's geometry "
+                "with isolated-ellipse added masses",
+                choices=("paper", "coupled", "decoupled"),
+            ),
+            Parameter(
+                "joint_gap",
+                None,
+                "L",
+                "tip-to-tip gap g between neighbouring links in the straight shape, in link "
+                "half-lengths L; ellipse semi-major axis a = L (1 − g/2) (default: 0 for "
+                "hydrodynamics=paper, 0.1 for coupled and decoupled)",
+                span=(0, 1.9),
+            ),
+            Parameter(
+                "resolution",
+                None,
+                "1",
+                "boundary nodes per ellipse of the coupled solver (default: chosen per shape "
+                "until two resolutions agree to the solver tolerance)",
+                integer=True,
+                span=(16, 4096),
             ),
         )
     },
@@ -102,12 +132,13 @@ PARAMETERS: dict[str, dict[str, Parameter]] = {
 STRUCTURAL = {"low_re": ("drag_model",), "high_re": ("added_mass",)}
 
 #: names of each regime's derivation symbols, in a fixed order (also the C struct order)
-SYMBOL_NAMES = {"low_re": ("L", "k", "r"), "high_re": ("L", "b", "rho", "rho_b", "kappa")}
+SYMBOL_NAMES = {"low_re": ("L", "k", "r"), "high_re": ("L", "a", "b", "rho", "rho_b", "kappa")}
 SYMBOL_MEANING = {
     "L": "link half-length (= length/6)",
     "k": "drag constant of eq. 3 (longitudinal drag k/2 per unit length)",
     "r": "lateral / longitudinal drag ratio",
-    "b": "ellipse semi-minor axis (= L / aspect_ratio)",
+    "a": "ellipse semi-major axis (= L (1 - joint_gap / 2); = L in the paper)",
+    "b": "ellipse semi-minor axis (= a / aspect_ratio)",
     "rho": "fluid density",
     "rho_b": "link body density",
     "kappa": "rotational added-mass coefficient (paper: 1, potential flow: pi/8)",
@@ -116,7 +147,7 @@ SYMBOL_MEANING = {
 
 #: which symbols each user parameter determines (for substituting only what a user gave)
 DETERMINES = {
-    "length": ("L", "b"),
+    "length": ("L", "a", "b"),
     "drag_ratio": ("r",),
     "drag_coefficient": ("k",),
     "aspect_ratio": ("b",),
@@ -124,7 +155,13 @@ DETERMINES = {
     "body_density": ("rho_b",),
     "added_mass": ("kappa",),
     "drag_model": (),
+    "hydrodynamics": (),
+    "joint_gap": ("a", "b"),
+    "resolution": (),
 }
+
+#: the joint gap of each hydrodynamics model when none is given (link half-lengths)
+DEFAULT_JOINT_GAP = {"paper": 0.0, "coupled": 0.1, "decoupled": 0.1}
 
 
 #: the integrators' relative tolerance range (Python model and FMU alike): below 1e-13 the
@@ -163,7 +200,33 @@ def resolve(regime: str, **values: Any) -> dict[str, Any]:
     for name, p in table.items():
         if out[name] is not None:
             out[name] = p.validate(out[name])
+    if regime == "high_re":
+        _check_hydrodynamics(out)
     return out
+
+
+def _check_hydrodynamics(params: dict[str, Any]) -> None:
+    """Fill the joint gap of the hydrodynamics model; refuse options that do not apply to it."""
+    model = params["hydrodynamics"]
+    if params["joint_gap"] is None:
+        params["joint_gap"] = DEFAULT_JOINT_GAP[model]
+    if model == "paper":
+        if params["resolution"] is not None:
+            raise ParameterError(
+                "parameter resolution applies to hydrodynamics=coupled only (the paper's model "
+                "is closed form)"
+            )
+        return
+    if params["added_mass"] != "paper":
+        raise ParameterError(
+            f"parameter added_mass={params['added_mass']!r} applies to hydrodynamics=paper "
+            f"only: hydrodynamics={model} takes the ellipses' potential-flow added mass"
+        )
+    if model == "decoupled" and params["resolution"] is not None:
+        raise ParameterError(
+            "parameter resolution applies to hydrodynamics=coupled only (decoupled is closed "
+            "form per link)"
+        )
 
 
 def canonical(regime: str, **values: Any) -> dict[str, Any]:
@@ -205,9 +268,12 @@ def symbol_values(
     rho = number(params["fluid_density"])
     rho_b = rho if params["body_density"] is None else number(params["body_density"])
     kappa = {"paper": 1, "potential_flow": pi / 8, "none": 0}[params["added_mass"]]
+    gap = params["joint_gap"] if params["joint_gap"] is not None else 0
+    major = half * (1 - number(gap) / 2)
     return {
         "L": half,
-        "b": half / number(params["aspect_ratio"]),
+        "a": major,
+        "b": major / number(params["aspect_ratio"]),
         "rho": rho,
         "rho_b": rho_b,
         "kappa": number(kappa) if isinstance(kappa, int) else kappa,

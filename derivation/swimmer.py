@@ -61,9 +61,9 @@ def link_tensors(regime: str, variant: dict[str, str]) -> list[sp.Matrix]:
         else:
             t = tensors.rft_drag(s["L"], s["k"], s["r"])
     else:
-        t = tensors.ellipse_body_inertia(s["L"], s["b"], s["rho_b"])
+        t = tensors.ellipse_body_inertia(s["a"], s["b"], s["rho_b"])
         if variant["added_mass"] != "none":
-            t = t + tensors.ellipse_added_mass(s["L"], s["b"], s["rho"], s["kappa"])
+            t = t + tensors.ellipse_added_mass(s["a"], s["b"], s["rho"], s["kappa"])
     return [t] * 3
 
 
@@ -190,9 +190,12 @@ def _decode(payload: dict):
 
     blocks = [form(pieces[i * per : (i + 1) * per]) for i in range(3)]
     closed = ClosedForm(*blocks[0], tuple(blocks[1:]))
-    return matrices("link_poses", (3, 1)), matrices("link_jacobians", (3, 5)), (
-        matrices("link_tensors", (3, 3))
-    ), closed
+    return (
+        matrices("link_poses", (3, 1)),
+        matrices("link_jacobians", (3, 5)),
+        (matrices("link_tensors", (3, 3))),
+        closed,
+    )
 
 
 def entry_index(text: str) -> tuple[int, int]:

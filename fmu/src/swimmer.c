@@ -132,7 +132,7 @@ void swimmer_prepare(SwimmerData *d)
         swimgeom_low_re_prepare(&p, &d->coefficients.low);
     } else {
         const swimgeom_high_re_params p = {
-            .L = 1.0, .b = 1.0 / d->aspect_ratio, .rho = 1.0, .rho_b = 1.0,
+            .L = 1.0, .a = 1.0, .b = 1.0 / d->aspect_ratio, .rho = 1.0, .rho_b = 1.0,
             .kappa = d->added_mass == 1 ? 1.0 : M_PI / 8.0};
         swimgeom_high_re_prepare(&p, &d->coefficients.high);
     }

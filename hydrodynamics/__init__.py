@@ -1,0 +1,10 @@
+"""Numerically computed connections: the hydrodynamically coupled swimmers (docs/coupled.md).
+
+:func:`swimmer` gives an object with the interface of the closed-form
+:class:`swimgeom.derivation.numeric.NumericSwimmer` (``geometry``, ``connection``, ``metric``,
+``link_poses``, ``omega``, ``body_velocity``), so the model stage treats both alike.
+"""
+
+from .swimmer import CoupledSwimmer, UnresolvedShape, swimmer
+
+__all__ = ["CoupledSwimmer", "UnresolvedShape", "swimmer"]

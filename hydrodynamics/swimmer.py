@@ -1,0 +1,302 @@
+"""The three-link swimmer in 2D potential flow: A, ∂A, M, ∂M from the coupled added mass.
+
+Ω = Jᵀ (M_added + M_body) J with J the three links' Jacobians stacked (9×5, from the
+derivation's generated code), A = Ω₁₁⁻¹Ω₁₂ (ξ = −A ṙ), M = Ω₂₂ − Ω₂₁A (2 KE = ṙᵀMṙ), and
+∂Ω = ∂JᵀTJ + Jᵀ∂TJ + JᵀT∂J, ∂A = Ω₁₁⁻¹(∂Ω₁₂ − ∂Ω₁₁A), ∂M = ∂Ω₂₂ − ∂Ω₂₁A − Aᵀ∂Ω₁₂ + Aᵀ∂Ω₁₁A,
+all exact. ``coupled``: M_added from :mod:`.potential_flow`; ``decoupled``: the same ellipses
+each alone, blockdiag(ρπb², ρπa², ρπ(a² − b²)²/8).
+
+Evaluation is nondimensional (half-length L = 1, density 1) and scaled back as in
+:mod:`swimgeom.derivation.numeric` (A's x, y rows in units of L). Resolution, unless
+``resolution`` is given: the ladder :data:`LADDER` of nodes per ellipse is climbed until two
+levels agree on A and ∂A to :data:`ACCURACY`, once per geometry at the grid domain's hardest
+shapes (:attr:`CoupledSwimmer.default_resolution`, used for every shape at least that far
+apart) and per shape for closer ones; the change is the stated accuracy.
+"""
+
+from dataclasses import dataclass
+from functools import cached_property, lru_cache
+from typing import Any
+
+import numpy as np
+
+from swimgeom.derivation.numeric import Geometry, _as_shapes, numeric_swimmer
+from swimgeom.derivation.parameters import ParameterError, resolve, symbol_values
+
+from .potential_flow import Bodies, Ellipse, clearance
+
+LADDER = (32, 48, 64, 96, 128, 192, 256, 384, 512, 768, 1024)
+#: accepted change of the nondimensional A and ∂A between two resolutions
+ACCURACY = 1e-9
+#: smallest clearance the solver is asked to resolve, relative to the semi-major axis a
+MIN_CLEARANCE = 0.01
+#: grids use the largest square of shapes whose clearance is at least this fraction of the gap
+GRID_CLEARANCE = 0.5
+
+
+class UnresolvedShape(ValueError):
+    """A shape the solver refuses: bodies overlap, touch or come closer than it resolves."""
+
+
+@dataclass(frozen=True)
+class Domain:
+    """Square shape domains [−w, w]²: ``valid`` (every shape resolvable: clearance ≥
+    MIN_CLEARANCE·a) and ``grid`` (clearance ≥ GRID_CLEARANCE·gap), radians."""
+
+    valid: float
+    grid: float
+    clearance_valid: float  # the clearances that define them, in units of L
+    clearance_grid: float
+
+
+class CoupledSwimmer:
+    """A(r), M(r) and their exact α-derivatives of the coupled or decoupled high-Re model."""
+
+    regime = "high_re"
+
+    def __init__(self, **params: Any):
+        given = resolve("high_re", **params)
+        self.hydrodynamics = given["hydrodynamics"]
+        if self.hydrodynamics == "paper":
+            raise ParameterError("hydrodynamics=paper is closed form: use numeric_swimmer")
+        self.params = given
+        self.values = symbol_values("high_re", given)
+        self._length = self.values["L"]
+        self._density = self.values["rho"]
+        # the chain's kinematics and the link bodies come from the derivation's generated code
+        self._chain = numeric_swimmer(
+            "high_re", **{**given, "hydrodynamics": "paper", "resolution": None}
+        )
+        a, b = self.values["a"] / self._length, self.values["b"] / self._length
+        self._a, self._b = a, b
+        self.gap = float(given["joint_gap"])
+        self.resolution = None if given["resolution"] is None else int(given["resolution"])
+        body = self._chain.body_inertia() / (self._density * np.array([1, 1, 1]) * self._scale)
+        self._body = np.kron(np.eye(3), np.diag(body))  # nondimensional, 9×9
+        self._rows = np.array([self._length, self._length, 1.0])[:, None]
+
+    @cached_property
+    def _scale(self) -> np.ndarray:
+        L = self._length
+        return np.array([L**2, L**2, L**4])
+
+    def _bodies(self, nodes: int) -> Bodies:
+        return _three_ellipses(self._a, self._b, nodes)
+
+    def poses_and_rates(self, alpha1, alpha2):
+        """Nondimensional link poses (..., 3, 3), Jacobians (..., 9, 5) and ∂J (..., 2, 9, 5)."""
+        poses = self._chain.link_poses(alpha1, alpha2) / np.array([self._length, self._length, 1])
+        J, dJ = self._chain.link_jacobians(alpha1, alpha2)
+        scale = np.array([self._length, self._length, 1.0])
+        cols = np.array([self._length, self._length, 1.0, 1.0, 1.0])
+        J = J / scale[:, None] * cols
+        dJ = dJ / scale[:, None] * cols
+        return poses, J.reshape(*J.shape[:-3], 9, 5), dJ.reshape(*dJ.shape[:-4], 2, 9, 5)
+
+    def clearances(self, alpha1, alpha2) -> np.ndarray:
+        """Smallest body–body distance at shapes (...,), in units of L (negative: overlap)."""
+        a1, a2 = _as_shapes(alpha1, alpha2)
+        poses = self._chain.link_poses(a1, a2) / np.array([self._length, self._length, 1])
+        e = Ellipse(self._a, self._b, 8)
+        p = [poses[..., i, :] for i in range(3)]
+        return np.minimum.reduce(
+            [clearance(e, p[0], p[1]), clearance(e, p[1], p[2]), clearance(e, p[0], p[2])]
+        )
+
+    def check_shapes(self, alpha1, alpha2) -> np.ndarray:
+        """Clearances at shapes (units of L); raise :class:`UnresolvedShape` naming the first
+        shape the solver cannot take."""
+        a1, a2 = _as_shapes(alpha1, alpha2)
+        c = self.clearances(a1, a2)
+        limit = MIN_CLEARANCE * self._a
+        bad = c < limit
+        if np.any(bad):
+            k = np.flatnonzero(bad.ravel())[0]
+            s1, s2, ck = a1.ravel()[k], a2.ravel()[k], c.ravel()[k]
+            what = "overlap" if ck < 0 else "come closer than the solver resolves"
+            raise UnresolvedShape(
+                f"at shape (alpha1, alpha2) = ({s1:g}, {s2:g}) the links {what}: clearance "
+                f"{ck * self._length:.3g} m ({ck:.3g} L), the solver needs ≥ "
+                f"{limit * self._length:.3g} m ({MIN_CLEARANCE:g} a); shapes in "
+                f"[−{self.domain.valid:.4g}, {self.domain.valid:.4g}]² are all valid"
+            )
+        return c
+
+    @cached_property
+    def domain(self) -> Domain:
+        """The largest valid square and the grid square (bisection on the square's boundary,
+        where the clearance is smallest: it falls as either joint bends further)."""
+        valid_c = MIN_CLEARANCE * self._a
+        grid_c = max(GRID_CLEARANCE * self.gap, valid_c)
+
+        def worst(w: float) -> float:
+            s = np.linspace(-w, w, 33)
+            edge = np.full_like(s, w)
+            a1 = np.concatenate([s, s, edge, -edge])
+            a2 = np.concatenate([edge, -edge, s, s])
+            return float(self.clearances(a1, a2).min())
+
+        def half_width(c: float) -> float:
+            lo, hi = 0.0, np.pi
+            if worst(1e-9) < c:
+                return 0.0
+            for _ in range(24):  # to 2e-7 rad
+                mid = 0.5 * (lo + hi)
+                lo, hi = (mid, hi) if worst(mid) >= c else (lo, mid)
+            return lo
+
+        return Domain(half_width(valid_c), half_width(grid_c), valid_c, grid_c)
+
+    def _solve_one(self, poses, J, dJ, nodes: int) -> tuple[Geometry, np.ndarray]:
+        """Nondimensional geometry and Ω of one shape at a resolution (0: decoupled)."""
+        if nodes == 0:
+            iso = Ellipse(self._a, self._b, 8).isolated_added_mass
+            T, dT = np.kron(np.eye(3), iso), np.zeros((2, 9, 9))
+        else:
+            vel = np.moveaxis(J[:, 3:].reshape(3, 3, 2), -1, 0)  # (2 shapes, 3 links, 3)
+            s = _three_ellipses(self._a, self._b, nodes).solve(poses, vel)
+            T, dT = s.added_mass, s.derivative
+        return assemble(J[None], dJ[None], (T + self._body)[None], dT[None])
+
+    @staticmethod
+    def _change(fine: tuple, coarse: tuple) -> float:
+        (f, _), (c, _) = fine, coarse
+        return float(max(np.abs(f.A - c.A).max(), np.abs(f.dA - c.dA).max()))
+
+    def _adaptive(self, poses, J, dJ, level: int) -> tuple[tuple, int, float]:
+        """Climb the ladder from ``level`` until two levels agree to ACCURACY; the coarser of
+        the two is kept (its error is about the change: the convergence is exponential)."""
+        coarse = self._solve_one(poses, J, dJ, LADDER[level])
+        for k in range(level + 1, len(LADDER)):
+            fine = self._solve_one(poses, J, dJ, LADDER[k])
+            change = self._change(fine, coarse)
+            if change < ACCURACY:
+                return coarse, LADDER[k - 1], change
+            coarse = fine
+        raise UnresolvedShape(
+            f"the solver did not converge to {ACCURACY:g} with {LADDER[-1]} nodes per ellipse "
+            f"(last change {change:.2g})"
+        )
+
+    @cached_property
+    def default_resolution(self) -> tuple[int, float]:
+        """(nodes per ellipse, accuracy) for every shape of the grid domain: the coarsest
+        ladder level whose A and ∂A differ from the next level's by < ACCURACY at the grid
+        square's corners and edge midpoints, where the links come closest."""
+        w = self.domain.grid
+        probes = [(s1 * w, s2 * w) for s1 in (-1, 0, 1) for s2 in (-1, 0, 1) if s1 or s2]
+        level, worst = 0, 0.0
+        for a1, a2 in probes:
+            poses, J, dJ = self.poses_and_rates(a1, a2)
+            _, nodes, change = self._adaptive(poses, J, dJ, level)
+            if LADDER.index(nodes) > level:
+                level, worst = LADDER.index(nodes), change
+            elif LADDER.index(nodes) == level:
+                worst = max(worst, change)
+        return LADDER[level], worst
+
+    def solve(self, alpha1, alpha2) -> tuple[Geometry, np.ndarray, np.ndarray, np.ndarray]:
+        """Geometry and Ω (..., 5, 5) at shapes (...,) and, per shape, the nodes per ellipse
+        used and the accuracy of A and ∂A (change to the next resolution; NaN with a fixed
+        ``resolution``, 0 for decoupled).
+
+        Shapes with at least the grid domain's clearance use :attr:`default_resolution`;
+        closer ones climb the ladder from there."""
+        a1, a2 = _as_shapes(alpha1, alpha2)
+        flat1, flat2 = a1.ravel(), a2.ravel()
+        gaps = self.check_shapes(flat1, flat2)
+        poses, J, dJ = self.poses_and_rates(flat1, flat2)
+        count = flat1.size
+        parts = []
+        nodes, accuracy = np.zeros(count, int), np.zeros(count)
+        for k in range(count):
+            if self.hydrodynamics == "decoupled":
+                parts.append(self._solve_one(poses[k], J[k], dJ[k], 0))
+            elif self.resolution is not None:
+                parts.append(self._solve_one(poses[k], J[k], dJ[k], self.resolution))
+                nodes[k], accuracy[k] = self.resolution, np.nan
+            elif gaps[k] >= self.domain.clearance_grid * (1 - 1e-9):
+                nodes[k], accuracy[k] = self.default_resolution
+                parts.append(self._solve_one(poses[k], J[k], dJ[k], int(nodes[k])))
+            else:
+                level = LADDER.index(self.default_resolution[0])
+                geo, nodes[k], accuracy[k] = self._adaptive(poses[k], J[k], dJ[k], level)
+                parts.append(geo)
+        lead = a1.shape
+        e, rows = self._density * self._length**4, self._rows
+
+        def stack(name: str, shape: tuple, scale) -> np.ndarray:
+            return (np.concatenate([getattr(g, name) for g, _ in parts]) * scale).reshape(
+                *lead, *shape
+            )
+
+        s = 1.0 / np.array([self._length, self._length, 1.0, 1.0, 1.0])
+        omega = np.concatenate([o for _, o in parts]) * (e * s[:, None] * s[None, :])
+
+        geo = Geometry(
+            stack("A", (3, 2), rows),
+            stack("dA", (2, 3, 2), rows),
+            stack("M", (2, 2), e),
+            stack("dM", (2, 2, 2), e),
+        )
+        return geo, omega.reshape(*lead, 5, 5), nodes.reshape(lead), accuracy.reshape(lead)
+
+    def geometry(self, alpha1, alpha2) -> Geometry:
+        """A, ∂A/∂α, M, ∂M/∂α at shapes (layouts as NumericSwimmer.geometry)."""
+        return self.solve(alpha1, alpha2)[0]
+
+    def omega(self, alpha1, alpha2) -> np.ndarray:
+        """Ω = Jᵀ(M_added + M_body)J (..., 5, 5) in (ξ, ṙ) order."""
+        return self.solve(alpha1, alpha2)[1]
+
+    def connection(self, alpha1, alpha2) -> np.ndarray:
+        return self.geometry(alpha1, alpha2).A
+
+    def metric(self, alpha1, alpha2) -> np.ndarray:
+        return self.geometry(alpha1, alpha2).M
+
+    def link_poses(self, alpha1, alpha2) -> np.ndarray:
+        return self._chain.link_poses(alpha1, alpha2)
+
+    def body_velocity(self, alpha1, alpha2, alpha1_dot, alpha2_dot) -> np.ndarray:
+        a = self.connection(alpha1, alpha2)
+        rdot = np.stack(np.broadcast_arrays(alpha1_dot, alpha2_dot), axis=-1)
+        return -np.einsum("...ij,...j->...i", a, rdot)
+
+
+@lru_cache(maxsize=32)
+def _three_ellipses(a: float, b: float, nodes: int) -> Bodies:
+    """The solver for three ellipses (its self operators are built once per resolution)."""
+    return Bodies(Ellipse(a, b, nodes), 3)
+
+
+def assemble(
+    J: np.ndarray, dJ: np.ndarray, T: np.ndarray, dT: np.ndarray
+) -> tuple[Geometry, np.ndarray]:
+    """A, ∂A, M, ∂M and Ω (B, 5, 5) from stacked Jacobians J (B, 9, 5), ∂J (B, 2, 9, 5), the
+    link tensor T (B, 9, 9) in the links' frames and ∂T (B, 2, 9, 9) (see the module
+    docstring)."""
+    omega = np.einsum("bki,bkl,blj->bij", J, T, J)
+    d_omega = (
+        np.einsum("bski,bkl,blj->bsij", dJ, T, J)
+        + np.einsum("bki,bskl,blj->bsij", J, dT, J)
+        + np.einsum("bki,bkl,bslj->bsij", J, T, dJ)
+    )
+    o11, o12, o21, o22 = omega[:, :3, :3], omega[:, :3, 3:], omega[:, 3:, :3], omega[:, 3:, 3:]
+    A = np.linalg.solve(o11, o12)
+    M = o22 - o21 @ A
+    d11, d12, d21, d22 = (
+        d_omega[..., :3, :3],
+        d_omega[..., :3, 3:],
+        d_omega[..., 3:, :3],
+        d_omega[..., 3:, 3:],
+    )
+    dA = np.linalg.solve(o11[:, None], d12 - d11 @ A[:, None])
+    At = np.swapaxes(A, -1, -2)[:, None]
+    dM = d22 - d21 @ A[:, None] - At @ d12 + At @ d11 @ A[:, None]
+    return Geometry(A, dA, M, dM), omega
+
+
+def swimmer(**params: Any) -> CoupledSwimmer:
+    """The high-Re swimmer of ``hydrodynamics=coupled`` or ``decoupled`` for parameters."""
+    return CoupledSwimmer(**params)

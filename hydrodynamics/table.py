@@ -1,0 +1,244 @@
+"""Tabulated coupled connections: the solver on a Chebyshev grid, interpolated spectrally.
+
+``build`` evaluates A, ∂A, M, ∂M and Ω of a :class:`.swimmer.CoupledSwimmer` at the
+Chebyshev–Lobatto nodes of its grid domain [−w, w]² (both cores), and measures the
+interpolant against fresh solves at random shapes; :class:`TabulatedSwimmer` evaluates the
+tensor-product barycentric interpolant with the NumericSwimmer interface, so the model stage
+(optimized coordinates, height functions, gait integration, sweeps, strokes) runs on it
+unchanged. A is analytic in the shape while the bodies stay apart, so the error falls
+exponentially with the nodes per axis (the rate set by how far the nearest contact lies
+outside the domain); the measured error is stored in the table and printed.
+
+File (``connection_table.npz``): alpha (nodes, descending, radians), geometry [i2, i1, 30]
+(A 6, ∂A 12, M 4, ∂M 8, row-major), omega [i2, i1, 25], nodes_per_ellipse and accuracy
+[i2, i1], parameters and report (JSON).
+"""
+
+import json
+import os
+import sys
+import time
+from concurrent.futures import ProcessPoolExecutor
+from multiprocessing import get_context
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from swimgeom.derivation.numeric import Geometry, _as_shapes, numeric_swimmer
+from swimgeom.derivation.parameters import canonical
+
+from .swimmer import CoupledSwimmer
+
+GEOMETRY_SIZES = (("A", (3, 2)), ("dA", (2, 3, 2)), ("M", (2, 2)), ("dM", (2, 2, 2)))
+KEYS = ("alpha", "geometry", "omega", "nodes_per_ellipse", "accuracy", "parameters", "report")
+BLAS_THREADS = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
+#: random shapes at which the interpolant is checked against the solver
+CHECK_SHAPES = 24
+
+
+def chebyshev_nodes(points: int, half_width: float) -> np.ndarray:
+    """Chebyshev–Lobatto nodes w cos(πj/(n−1)), j = 0…n−1 (descending)."""
+    return half_width * np.cos(np.pi * np.arange(points) / (points - 1))
+
+
+def barycentric(nodes: np.ndarray, x: np.ndarray) -> np.ndarray:
+    """Interpolation weights (len(x), len(nodes)) of the Chebyshev–Lobatto interpolant."""
+    w = (-1.0) ** np.arange(len(nodes))
+    w[0] *= 0.5
+    w[-1] *= 0.5
+    diff = x[:, None] - nodes[None, :]
+    exact = diff == 0
+    with np.errstate(divide="ignore", invalid="ignore"):
+        terms = w / diff
+    hit = exact.any(axis=1)
+    terms[hit] = exact[hit].astype(float)
+    return terms / terms.sum(axis=1, keepdims=True)
+
+
+def _flatten(g: Geometry) -> np.ndarray:
+    lead = g.A.shape[:-2]
+    return np.concatenate([getattr(g, k).reshape(*lead, -1) for k, _ in GEOMETRY_SIZES], -1)
+
+
+def _unflatten(v: np.ndarray) -> Geometry:
+    out, i = {}, 0
+    for name, shape in GEOMETRY_SIZES:
+        size = int(np.prod(shape))
+        out[name] = v[..., i : i + size].reshape(*v.shape[:-1], *shape)
+        i += size
+    return Geometry(**out)
+
+
+def _solve_chunk(params: dict, measured: dict, a1, a2):
+    swimmer = CoupledSwimmer(**params)
+    swimmer.__dict__.update(measured)  # the domain and resolution, measured once by the parent
+    geo, omega, nodes, acc = swimmer.solve(a1, a2)
+    return _flatten(geo), omega.reshape(len(a1), 25), nodes, acc
+
+
+def _progress(message: str) -> None:
+    print(f"[swimgeom] {message}", file=sys.stderr, flush=True)
+
+
+def build(params: dict[str, Any], points: int, workers: int | None = None) -> dict[str, Any]:
+    """The table's arrays for resolved high-Re parameters (hydrodynamics coupled|decoupled)."""
+    if int(points) != points or points < 3:
+        raise ValueError(f"table points per axis must be an integer ≥ 3, got {points!r}")
+    params = canonical("high_re", **params)
+    swimmer = CoupledSwimmer(**params)
+    t0 = time.perf_counter()
+    domain = swimmer.domain
+    default = swimmer.default_resolution if swimmer.hydrodynamics == "coupled" else (0, 0.0)
+    _progress(
+        f"{swimmer.hydrodynamics}: valid shapes ±{domain.valid:.4f} rad (clearance ≥ "
+        f"{domain.clearance_valid:.3g} L), grid domain ±{domain.grid:.4f} rad (clearance ≥ "
+        f"{domain.clearance_grid:.3g} L); {default[0]} nodes per ellipse (A, ∂A to "
+        f"{default[1]:.1e}) [{time.perf_counter() - t0:.2f} s]"
+    )
+    measured = {"domain": domain, "default_resolution": default}
+    axis = chebyshev_nodes(int(points), domain.grid)
+    a1, a2 = (m.ravel() for m in np.meshgrid(axis, axis, indexing="xy"))
+    rng = np.random.default_rng(20261215)
+    c1, c2 = rng.uniform(-domain.grid, domain.grid, (2, CHECK_SHAPES))
+    all1, all2 = np.concatenate([a1, c1]), np.concatenate([a2, c2])
+    workers = max(1, min(workers or os.cpu_count() or 1, 8))
+    chunks = np.array_split(np.arange(all1.size), max(1, 4 * workers))
+    results = [None] * len(chunks)
+    t1 = time.perf_counter()
+    # one BLAS thread per worker process (their matrices are small; spinning BLAS threads of
+    # two workers on two cores would contend): set while the pool starts its processes
+    saved = {k: os.environ.get(k) for k in BLAS_THREADS}
+    os.environ.update(dict.fromkeys(BLAS_THREADS, "1"))
+    try:
+        with ProcessPoolExecutor(workers, mp_context=get_context("spawn")) as pool:
+            futures = {
+                pool.submit(_solve_chunk, params, measured, all1[c], all2[c]): k
+                for k, c in enumerate(chunks)
+            }
+            done = 0
+            for f in futures:
+                results[futures[f]] = f.result()
+                done += len(chunks[futures[f]])
+                _progress(f"{swimmer.hydrodynamics}: {done}/{all1.size} shapes solved")
+    finally:
+        for k, v in saved.items():
+            os.environ.pop(k) if v is None else os.environ.__setitem__(k, v)
+    geometry, omega, nodes, acc = (np.concatenate([r[i] for r in results]) for i in range(4))
+    elapsed = time.perf_counter() - t1
+    n = len(axis)
+    count = n * n
+    table = {
+        "alpha": axis,
+        "geometry": geometry[:count].reshape(n, n, -1),
+        "omega": omega[:count].reshape(n, n, 25),
+        "nodes_per_ellipse": nodes[:count].reshape(n, n),
+        "accuracy": acc[:count].reshape(n, n),
+    }
+    check = TabulatedSwimmer(table, params).geometry(c1, c2)
+    direct = _unflatten(geometry[count:])
+    errors = {
+        name: float(np.max(np.abs(getattr(check, name) - getattr(direct, name))))
+        for name, _ in GEOMETRY_SIZES
+    }
+    report = {
+        "hydrodynamics": swimmer.hydrodynamics,
+        "points_per_axis": n,
+        "half_width": float(domain.grid),
+        "valid_half_width": float(domain.valid),
+        "clearance_grid": float(domain.clearance_grid) * swimmer.values["L"],
+        "clearance_valid": float(domain.clearance_valid) * swimmer.values["L"],
+        "nodes_per_ellipse": int(default[0]),
+        "solver_accuracy": float(np.nanmax(acc)) if np.any(np.isfinite(acc)) else None,
+        "interpolation_error": errors,
+        "check_shapes": CHECK_SHAPES,
+        "solve_seconds": elapsed,
+        "seconds_per_shape_per_worker": elapsed * workers / all1.size,
+        "workers": workers,
+    }
+    _progress(
+        f"{swimmer.hydrodynamics}: {all1.size} shapes in {elapsed:.1f} s on {workers} workers; "
+        f"interpolation error at {CHECK_SHAPES} random shapes: "
+        + ", ".join(f"{k} {v:.1e}" for k, v in errors.items())
+    )
+    return {
+        **table,
+        "parameters": json.dumps(params, sort_keys=True),
+        "report": json.dumps(report, sort_keys=True),
+    }
+
+
+class TabulatedSwimmer:
+    """The interpolated coupled connection, with the NumericSwimmer interface (see module)."""
+
+    regime = "high_re"
+
+    def __init__(self, table: dict[str, Any], params: dict[str, Any]):
+        self.params = canonical("high_re", **params)
+        self.axis = np.asarray(table["alpha"], float)
+        self.half_width = float(self.axis[0])
+        self._geometry = np.asarray(table["geometry"], float)
+        self._omega = np.asarray(table["omega"], float)
+        n = len(self.axis)
+        if self._geometry.shape != (n, n, 30) or self._omega.shape != (n, n, 25):
+            raise ValueError(f"table arrays are not {n}×{n}×30 and {n}×{n}×25")
+        self.report = json.loads(table["report"]) if "report" in table else {}
+        self._chain = numeric_swimmer(
+            "high_re", **{**self.params, "hydrodynamics": "paper", "resolution": None}
+        )
+        self.values = self._chain.values
+
+    def _interpolate(self, values: np.ndarray, alpha1, alpha2) -> np.ndarray:
+        a1, a2 = _as_shapes(alpha1, alpha2)
+        w = self.half_width * (1 + 1e-12)
+        outside = (np.abs(a1) > w) | (np.abs(a2) > w)
+        if np.any(outside):
+            k = np.flatnonzero(outside.ravel())[0]
+            raise ValueError(
+                f"shape (alpha1, alpha2) = ({a1.ravel()[k]:g}, {a2.ravel()[k]:g}) lies outside "
+                f"the tabulated coupled connection's domain ±{self.half_width:.4g} rad"
+            )
+        f1, f2 = a1.ravel(), a2.ravel()
+        n, size = len(self.axis), values.shape[-1]
+        flat = values.transpose(1, 0, 2).reshape(n, n * size)  # [i1, (i2, k)]
+        out = np.empty((f1.size, size))
+        for start in range(0, f1.size, 4096):
+            s = slice(start, start + 4096)
+            t = (barycentric(self.axis, f1[s]) @ flat).reshape(-1, n, size)
+            out[s] = np.einsum("pi,pik->pk", barycentric(self.axis, f2[s]), t)
+        return out.reshape(*a1.shape, size)
+
+    def geometry(self, alpha1, alpha2) -> Geometry:
+        return _unflatten(self._interpolate(self._geometry, alpha1, alpha2))
+
+    def connection(self, alpha1, alpha2) -> np.ndarray:
+        return self.geometry(alpha1, alpha2).A
+
+    def metric(self, alpha1, alpha2) -> np.ndarray:
+        return self.geometry(alpha1, alpha2).M
+
+    def omega(self, alpha1, alpha2) -> np.ndarray:
+        v = self._interpolate(self._omega, alpha1, alpha2)
+        return v.reshape(*v.shape[:-1], 5, 5)
+
+    def link_poses(self, alpha1, alpha2) -> np.ndarray:
+        return self._chain.link_poses(alpha1, alpha2)
+
+    def body_velocity(self, alpha1, alpha2, alpha1_dot, alpha2_dot) -> np.ndarray:
+        a = self.connection(alpha1, alpha2)
+        rdot = np.stack(np.broadcast_arrays(alpha1_dot, alpha2_dot), axis=-1)
+        return -np.einsum("...ij,...j->...i", a, rdot)
+
+
+def load(path: Path, params: dict[str, Any]) -> TabulatedSwimmer:
+    """A table file, refused if it was made for other parameters."""
+    from swimgeom.model.formats import read_npz
+
+    f = read_npz(path, KEYS, "a coupled connection table (swimgeom table)")
+    stored = canonical("high_re", **json.loads(str(f["parameters"])))
+    if stored != canonical("high_re", **params):
+        raise ValueError(
+            f"{path} was made for {json.dumps(stored, sort_keys=True)}, not "
+            f"{json.dumps(canonical('high_re', **params), sort_keys=True)}: rerun the table step"
+        )
+    return TabulatedSwimmer({k: f[k] for k in KEYS}, stored)
