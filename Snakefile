@@ -23,6 +23,7 @@ except ConfigError as exc:
 include: "workflow/common.smk"
 include: "workflow/preflight.smk"
 include: "derivation/rules.smk"
+include: "hydrodynamics/rules.smk"
 include: "model/rules.smk"
 include: "fmu/rules.smk"
 include: "figures/rules.smk"

@@ -61,9 +61,13 @@ def mutants(text: str) -> list[tuple[int, int, str, str]]:
                 unary = before[-1:] in "(,=!&|<>?:+-*/[{;" or before.endswith(("return", "sizeof"))
                 if old in "-*" and unary:
                     continue  # unary minus or a dereference, not an operator
-                if old == "*" and re.match(r"\s*\w+\s*[,;)=\[]", text[m.end() :]) and re.search(
-                    r"\b(double|int|char|void|SwimmerData|TrigCache|swimmer_logger)\s*$",
-                    text[: m.start()],
+                if (
+                    old == "*"
+                    and re.match(r"\s*\w+\s*[,;)=\[]", text[m.end() :])
+                    and re.search(
+                        r"\b(double|int|char|void|SwimmerData|TrigCache|swimmer_logger)\s*$",
+                        text[: m.start()],
+                    )
                 ):
                     continue  # a declaration's pointer star
                 new = _SWAP[old]

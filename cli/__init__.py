@@ -6,6 +6,7 @@ import sys
 from swimgeom.derivation import ParameterError
 from swimgeom.derivation import cli as derivation_cli
 from swimgeom.fmu import cli as fmu_cli
+from swimgeom.hydrodynamics import cli as hydrodynamics_cli
 from swimgeom.model import cli as model_cli
 
 
@@ -13,6 +14,7 @@ def parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="swimgeom", description=__doc__)
     sub = p.add_subparsers(dest="command", required=True)
     derivation_cli.add_commands(sub)
+    hydrodynamics_cli.add_commands(sub)
     model_cli.add_commands(sub)
     fmu_cli.add_commands(sub)
     return p

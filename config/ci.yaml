@@ -1,4 +1,7 @@
 # A coarse, CI-sized configuration: `snakemake --configfile config/ci.yaml` (overrides config.yaml)
+coupled:
+  joint_gap: 0.1
+  table_points: 13
 grid:
   half_width: 3.141592653589793
   optimization_points: 13

@@ -2,7 +2,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: swimgeom workflow configuration
 type: object
 additionalProperties: false
-required: [regimes, grid, purcell, figures, strokes]
+required: [regimes, coupled, grid, purcell, figures, strokes]
 properties:
   regimes:
     type: object
@@ -30,6 +30,13 @@ properties:
           aspect_ratio: {type: number}
           fluid_density: {type: number}
           added_mass: {enum: [paper], description: "the potential-flow variant always runs beside it"}
+  coupled:
+    type: object
+    additionalProperties: false
+    required: [joint_gap, table_points]
+    properties:
+      joint_gap: {type: number, exclusiveMinimum: 0, maximum: 1.9}
+      table_points: {type: integer, minimum: 5, maximum: 129}
   grid:
     type: object
     additionalProperties: false

@@ -50,10 +50,36 @@ def _angle(text: str) -> float:
     return value
 
 
+def _inspect_numeric(args: argparse.Namespace, params: dict) -> int:
+    """inspect for hydrodynamics=coupled|decoupled: the solver at one shape (no closed form)."""
+    from swimgeom.hydrodynamics import swimmer
+
+    model = params["hydrodynamics"]
+    if args.at is None or args.format is not None or args.entry is not None:
+        raise ParameterError(
+            f"hydrodynamics={model} has no closed form to print: use --at ALPHA1 ALPHA2 for "
+            "its numeric A as JSON (--format and --entry apply to the closed-form models)"
+        )
+    s = swimmer(**params)
+    geo, _, nodes, accuracy = s.solve(*args.at)
+    record = {"A": (geo.A + 0.0).tolist(), "dA": (geo.dA + 0.0).tolist()}
+    if model == "coupled":
+        record["nodes_per_ellipse"] = int(nodes)
+        record["accuracy"] = None if math.isnan(accuracy) else float(accuracy)
+    print(json.dumps(record))
+    return 0
+
+
 def inspect(args: argparse.Namespace) -> int:
-    from .swimmer import COLUMNS, ROWS, derive, entry_index
+    from .parameters import resolve
 
     params = parse_params(args.param)
+    if args.regime == "high_re" and resolve("high_re", **params)["hydrodynamics"] != "paper":
+        return _inspect_numeric(args, resolve("high_re", **params))
+
+    from .swimmer import COLUMNS, ROWS, derive, entry_index
+
+    args.format = args.format or "pretty"
     d = derive(args.regime, **params)  # validates every name and value first
     if args.at is not None:
         a = d.numeric().connection(*args.at)
@@ -104,7 +130,7 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("inspect", help="show the local connection A(r) of a regime")
     p.add_argument("regime", help=f"one of {', '.join(REGIMES)}")
     p.add_argument("--entry", help="ROW,COL of A: 0-based or names (x|y|theta, alpha1|alpha2)")
-    p.add_argument("--format", choices=FORMATS, default="pretty")
+    p.add_argument("--format", choices=FORMATS, help="printer of the expressions (default pretty)")
     p.add_argument(
         "--param",
         action="append",

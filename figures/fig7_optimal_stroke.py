@@ -52,9 +52,7 @@ for ax in axes:
         lw=0.8,
         label=f"joint limit |α₁|, |α₂| ≤ {lim:g} rad",
     )
-fig.legend(
-    *axes[1].get_legend_handles_labels(), loc="outside lower center", ncols=3, fontsize=8
-)
+fig.legend(*axes[1].get_legend_handles_labels(), loc="outside lower center", ncols=3, fontsize=8)
 fig.suptitle(
     f"Optimal strokes — {regime_title(opt)}; best circle d/S = "
     f"{opt['comparison']['best_circle']['efficiency']:.4f}, best Purcell square "

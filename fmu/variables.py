@@ -165,9 +165,11 @@ VALUE_REFERENCES = {
     "der(y)": 35,
     "der(theta)": 36,
 }
-if set(VALUE_REFERENCES) != {v.name for v in VARIABLES} or len(
-    set(VALUE_REFERENCES.values())
-) != len(VALUE_REFERENCES) or 0 in VALUE_REFERENCES.values():
+if (
+    set(VALUE_REFERENCES) != {v.name for v in VARIABLES}
+    or len(set(VALUE_REFERENCES.values())) != len(VALUE_REFERENCES)
+    or 0 in VALUE_REFERENCES.values()
+):
     raise RuntimeError("fmu/variables.py: every variable needs its own value reference ≥ 1")
 
 

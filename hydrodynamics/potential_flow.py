@@ -84,8 +84,9 @@ class Ellipse:
         q = (self.a - self.b) / (self.a + self.b)
         m = np.arange(n // 2 + 1)
         weight = q**m * np.where((m == 0) | (m == n // 2), 1.0, 2.0)
-        s = self.t[:, None] + self.t[None, :]
-        return -np.cos(s[..., None] * m).dot(weight) / (2 * n)
+        kernel = -np.cos(np.outer(self.t, m)) @ weight / (2 * n)  # of t_a + t_b only
+        index = np.arange(n)
+        return kernel[(index[:, None] + index[None, :]) % n]
 
     @cached_property
     def isolated_added_mass(self) -> np.ndarray:

@@ -182,7 +182,7 @@ class TabulatedSwimmer:
         n = len(self.axis)
         if self._geometry.shape != (n, n, 30) or self._omega.shape != (n, n, 25):
             raise ValueError(f"table arrays are not {n}×{n}×30 and {n}×{n}×25")
-        self.report = json.loads(table["report"]) if "report" in table else {}
+        self.report = json.loads(str(table["report"])) if "report" in table else {}
         self._chain = numeric_swimmer(
             "high_re", **{**self.params, "hydrodynamics": "paper", "resolution": None}
         )

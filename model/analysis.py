@@ -10,11 +10,11 @@ from pathlib import Path
 
 import numpy as np
 
-from swimgeom.derivation.numeric import numeric_swimmer
 from swimgeom.derivation.parameters import resolve
 from swimgeom.files.write import json_text, write_atomic, write_json
 
 from . import estimates, gait, purcell, se2, strokes
+from .connection import connection
 from .coordinates import OptimizedCoordinates, optimize
 from .fields import Grid, original
 from .formats import SWEEP_COLUMNS, save_npz
@@ -28,8 +28,10 @@ def swimmer_length(regime: str, params: dict) -> float:
     return float(resolve(regime, **params)["length"])
 
 
-def run_optimize(regime: str, params: dict, grid: Grid, out: Path) -> OptimizedCoordinates:
-    numeric = numeric_swimmer(regime, **params)
+def run_optimize(
+    regime: str, params: dict, grid: Grid, out: Path, table: Path | None = None
+) -> OptimizedCoordinates:
+    numeric = connection(regime, params, table)
     t0 = time.perf_counter()
     oc = optimize(numeric, grid)
     elapsed = time.perf_counter() - t0
@@ -67,9 +69,14 @@ def run_optimize(regime: str, params: dict, grid: Grid, out: Path) -> OptimizedC
 
 
 def run_fields(
-    regime: str, params: dict, coords: OptimizedCoordinates, points: int, out: Path
+    regime: str,
+    params: dict,
+    coords: OptimizedCoordinates,
+    points: int,
+    out: Path,
+    table: Path | None = None,
 ) -> None:
-    numeric = numeric_swimmer(regime, **params)
+    numeric = connection(regime, params, table)
     grid = Grid(points, coords.grid.half_width)
     a1, a2 = grid.mesh()
     orig = original(numeric, a1, a2)
@@ -89,7 +96,14 @@ def run_fields(
     progress(f"{regime}: wrote {out} ({points}×{points}, ±{grid.half_width:.4g} rad)")
 
 
-def run_shapes(regime: str, params: dict, coords: OptimizedCoordinates, shapes, out: Path) -> None:
+def run_shapes(
+    regime: str,
+    params: dict,
+    coords: OptimizedCoordinates,
+    shapes,
+    out: Path,
+    table: Path | None = None,
+) -> None:
     """Link end points at given shapes, in the middle-link frame and in the optimized frame.
 
     JSON: {"regime", "parameters", "half_length", "shapes": [{"alpha", "original": {links,
@@ -97,7 +111,7 @@ def run_shapes(regime: str, params: dict, coords: OptimizedCoordinates, shapes, 
     link, tail first.
     The optimized view places the optimized frame at the origin with θ = 0.
     """
-    numeric = numeric_swimmer(regime, **params)
+    numeric = connection(regime, params, table)
     half = swimmer_length(regime, params) / 6
     items = []
     for a1, a2 in shapes:
@@ -187,8 +201,12 @@ def run_sweep(
     tol: float,
     out: Path,
     summary_out: Path,
+    table: Path | None = None,
+    beyond_grid: tuple[float, ...] = (),
 ) -> list[dict]:
-    numeric = numeric_swimmer(regime, **params)
+    """The sweep; ``beyond_grid``: configured amplitudes left out because they leave the
+    model's grid (recorded in the summary)."""
+    numeric = connection(regime, params, table)
     length = swimmer_length(regime, params)
     rows = []
     t0 = time.perf_counter()
@@ -218,6 +236,8 @@ def run_sweep(
         "tolerance": tol,
         **summarize(rows),
         **exact,
+        "amplitudes_beyond_grid": [float(a) for a in beyond_grid],
+        "grid_half_width": coords.grid.half_width,
     }
     summary_text = json_text(summary)
     write_atomic(out, table.getvalue())
@@ -236,6 +256,7 @@ def run_optimal_strokes(
     joint_limit: float,
     tol: float,
     out: Path,
+    table: Path | None = None,
 ) -> dict:
     """Optimal strokes for the objectives of ``optimal`` and the best circle / Purcell square."""
     from . import optimal
@@ -247,7 +268,7 @@ def run_optimal_strokes(
             f"joint limit {joint_limit!r} must be in (0, {coords.grid.half_width:g}] "
             "(the coordinate grid)"
         )
-    numeric = numeric_swimmer(regime, **params)
+    numeric = connection(regime, params, table)
     c_tow = optimal.towing_coefficient(numeric)
     t0 = time.perf_counter()
     table = optimal.height_table(numeric, coords)

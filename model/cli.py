@@ -18,6 +18,7 @@ from swimgeom.derivation.parameters import (
 from swimgeom.files.write import check_writable
 
 from . import analysis, formats
+from .connection import connection, is_numeric
 from .fields import Grid
 from .options import amplitudes, shape_pair
 
@@ -71,22 +72,40 @@ def _optimization_grid(points: int, half_width: float) -> Grid:
 
 
 def _params_and_coordinates(args, *outputs: str):
-    """Validated parameters and the optimized coordinates made for them (--coordinates)."""
+    """Validated parameters and the optimized coordinates made for them (--coordinates), with
+    the --table checked too."""
     params = _params(args, *outputs)
+    _table(args, params)
     return params, formats.load_coordinates(Path(args.coordinates), args.regime, params)
+
+
+def _table(args, params: dict):
+    """The --table file's connection for the coupled models (None for the closed forms),
+    checked against the parameters before any work."""
+    if args.table is None and not is_numeric(args.regime, params):
+        return None
+    return connection(args.regime, params, args.table)
 
 
 def optimize_cmd(args) -> int:
     params = _params(args, args.out)
-    grid = _optimization_grid(args.points, args.half_width)
-    analysis.run_optimize(args.regime, params, grid, Path(args.out))
+    table = _table(args, params)
+    limit = np.pi if table is None else table.half_width
+    width = limit if args.half_width is None else args.half_width
+    if table is not None and width > limit * (1 + 1e-12):
+        raise ParameterError(
+            f"--half-width {width:g} exceeds the connection table's domain ±{limit:.6g} rad "
+            "(shapes beyond it bring the links closer than the table was made for)"
+        )
+    grid = _optimization_grid(args.points, width)
+    analysis.run_optimize(args.regime, params, grid, Path(args.out), args.table)
     return 0
 
 
 def fields_cmd(args) -> int:
     params, coords = _params_and_coordinates(args, args.out)
     Grid(args.points, coords.grid.half_width)  # validated before any work
-    analysis.run_fields(args.regime, params, coords, args.points, Path(args.out))
+    analysis.run_fields(args.regime, params, coords, args.points, Path(args.out), args.table)
     return 0
 
 
@@ -94,9 +113,28 @@ def sweep_cmd(args) -> int:
     amplitudes(args.amplitudes)
     check_tolerance(args.tolerance, "--tolerance")
     params, coords = _params_and_coordinates(args, args.out, args.summary)
-    amps = amplitudes(args.amplitudes, coords.grid.half_width)
+    w = coords.grid.half_width
+    amps = amplitudes(args.amplitudes)
+    beyond = tuple(float(a) for a in amps if a > w)
+    if args.within_grid:
+        amps = amps[amps <= w]
+        if beyond:
+            print(
+                f"[swimgeom] {len(beyond)} amplitudes beyond the grid ±{w:.4g} rad left out: "
+                + ", ".join(f"{a:g}" for a in beyond)
+            )
+    else:
+        amps = amplitudes(args.amplitudes, w)
     analysis.run_sweep(
-        args.regime, params, coords, amps, args.tolerance, Path(args.out), Path(args.summary)
+        args.regime,
+        params,
+        coords,
+        amps,
+        args.tolerance,
+        Path(args.out),
+        Path(args.summary),
+        args.table,
+        beyond if args.within_grid else (),
     )
     return 0
 
@@ -104,7 +142,7 @@ def sweep_cmd(args) -> int:
 def shapes_cmd(args) -> int:
     params, coords = _params_and_coordinates(args, args.out)
     pairs = [shape_pair(item, coords.grid.half_width) for item in args.shape]
-    analysis.run_shapes(args.regime, params, coords, pairs, Path(args.out))
+    analysis.run_shapes(args.regime, params, coords, pairs, Path(args.out), args.table)
     return 0
 
 
@@ -112,7 +150,14 @@ def strokes_cmd(args) -> int:
     check_tolerance(args.tolerance, "--tolerance")
     params, coords = _params_and_coordinates(args, args.out)
     analysis.run_optimal_strokes(
-        args.regime, params, coords, args.order, args.joint_limit, args.tolerance, Path(args.out)
+        args.regime,
+        params,
+        coords,
+        args.order,
+        args.joint_limit,
+        args.tolerance,
+        Path(args.out),
+        args.table,
     )
     return 0
 
@@ -127,6 +172,11 @@ def _common(p: argparse.ArgumentParser, coordinates: bool = True) -> None:
         help="a model parameter (repeat for more); "
         + "; ".join(f"{r}: {', '.join(PARAMETERS[r])}" for r in REGIMES),
     )
+    p.add_argument(
+        "--table",
+        type=Path,
+        help="connection_table.npz made by `swimgeom table` (hydrodynamics=coupled|decoupled)",
+    )
     if coordinates:
         p.add_argument(
             "--coordinates",
@@ -139,7 +189,11 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("optimize", help="optimized coordinates β(r) on a grid")
     _common(p, coordinates=False)
     p.add_argument("--points", type=int, default=31, help="grid nodes per axis (default 31)")
-    p.add_argument("--half-width", type=float, default=np.pi, help="grid range ±W rad (default π)")
+    p.add_argument(
+        "--half-width",
+        type=float,
+        help="grid range ±W rad (default π, or the connection table's domain)",
+    )
     p.add_argument("--out", required=True, help="optimized_coordinates .npz to write")
     p.set_defaults(func=optimize_cmd)
 
@@ -182,6 +236,11 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
         type=float,
         default=1e-10,
         help="relative tolerance of the gait integration, in body lengths (default 1e-10)",
+    )
+    s.add_argument(
+        "--within-grid",
+        action="store_true",
+        help="leave out amplitudes beyond the grid (listed in the summary) instead of refusing",
     )
     s.add_argument("--out", required=True, help="CSV table, one row per amplitude")
     s.add_argument("--summary", required=True, help="JSON summary (peak, reversal, BVI errors)")

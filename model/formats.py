@@ -84,5 +84,3 @@ def load_coordinates(path: Path, regime: str, params: dict) -> OptimizedCoordina
             f"{regime} with {json.dumps(params, sort_keys=True)}: rerun the optimize step"
         )
     return coords
-
-

@@ -2,6 +2,7 @@ rule optimize_coordinates:
     input:
         # codegen caches the generated numpy module (written here too); model steps load it
         derived=lambda w: f"results/codegen/swimgeom_{case_regime(w)}.py",
+        table=case_table,
         code=SOURCES["model"],
     output:
         "results/{case}/optimized_coordinates.npz",
@@ -15,15 +16,19 @@ rule optimize_coordinates:
         regime=case_regime,
         flags=case_flags,
         points=config["grid"]["optimization_points"],
-        half_width=config["grid"]["half_width"],
+        # the coupled cases take their table's domain (the links must not come too close)
+        half_width=lambda w: (
+            "" if w.case in COUPLED else f"--half-width {config['grid']['half_width']}"
+        ),
     shell:
         "swimgeom optimize {params.regime} {params.flags} --points {params.points}"
-        " --half-width {params.half_width} --out {output} > {log} 2>&1"
+        " {params.half_width} --out {output} > {log} 2>&1"
 
 
 rule fields:
     input:
         coordinates="results/{case}/optimized_coordinates.npz",
+        table=case_table,
         code=SOURCES["model"],
     output:
         "results/{case}/fields.npz",
@@ -45,6 +50,7 @@ rule fields:
 rule swimmer_shapes:
     input:
         coordinates="results/{case}/optimized_coordinates.npz",
+        table=case_table,
         code=SOURCES["model"],
     output:
         "results/{case}/swimmer_shapes.json",
@@ -66,6 +72,7 @@ rule swimmer_shapes:
 rule purcell_sweep:
     input:
         coordinates="results/{case}/optimized_coordinates.npz",
+        table=case_table,
         code=SOURCES["model"],
     output:
         csv="results/{case}/purcell_sweep.csv",
@@ -81,15 +88,17 @@ rule purcell_sweep:
         flags=case_flags,
         amplitudes=config["purcell"]["amplitudes"],
         tolerance=config["purcell"]["tolerance"],
+        within=lambda w: "--within-grid" if w.case in COUPLED else "",
     shell:
         "swimgeom sweep {params.regime} {params.flags} --coordinates {input.coordinates}"
-        " --amplitudes {params.amplitudes} --tolerance {params.tolerance}"
+        " --amplitudes {params.amplitudes} --tolerance {params.tolerance} {params.within}"
         " --out {output.csv} --summary {output.summary} > {log} 2>&1"
 
 
 rule optimal_strokes:
     input:
         coordinates="results/{case}/optimized_coordinates.npz",
+        table=case_table,
         code=SOURCES["model"],
     output:
         "results/{case}/optimal_strokes.json",

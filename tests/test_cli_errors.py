@@ -53,8 +53,10 @@ def test_bad_coordinates_files(tmp_path, coords, capsys, kind):
         (["inspect", "high_re", "--param", "length=1e400", "--at", "0", "0"], "must be finite"),
         (["inspect", "high_re", "--param", "fluid_density=1e200", "--at", "0", "0"], "outside"),
         (["inspect", "low_re", "--param", "drag_ratio=1e308", "--at", "0", "0"], "outside"),
-        (["inspect", "low_re", "--param", "drag_model=kinematic_snake", "--at", "0", "0"],
-         "kinematic_snake is singular wherever alpha1 = alpha2"),
+        (
+            ["inspect", "low_re", "--param", "drag_model=kinematic_snake", "--at", "0", "0"],
+            "kinematic_snake is singular wherever alpha1 = alpha2",
+        ),
         (["optimize", "low_re", "--param", "drag_model=kinematic_snake"], "grid-based steps"),
     ],
 )

@@ -73,9 +73,10 @@ def test_schema_bounds_are_the_model_parameters():
     from swimgeom.workflow.config import with_parameter_bounds
 
     raw = yaml.safe_load(SCHEMA.read_text())
-    assert "exclusiveMinimum" not in raw["properties"]["regimes"]["properties"]["high_re"][
-        "properties"
-    ]["aspect_ratio"]
+    assert (
+        "exclusiveMinimum"
+        not in raw["properties"]["regimes"]["properties"]["high_re"]["properties"]["aspect_ratio"]
+    )
     schema = with_parameter_bounds(raw)
     prop = schema["properties"]["regimes"]["properties"]["high_re"]["properties"]["aspect_ratio"]
     p = PARAMETERS["high_re"]["aspect_ratio"]

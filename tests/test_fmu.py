@@ -914,6 +914,7 @@ def test_ci_cannot_quietly_skip(built, tmp_path, monkeypatch):
 def test_a_logged_warning_returns_warning_status(built, version, capfd):
     """As the reference FMUs do: initialization that logs a warning (off-table drag ratio:
     the optimized frame is NaN) returns fmi2Warning / fmi3Warning, not OK."""
+
     def exit_status(s) -> int:  # the raw status (fmpy's wrappers do not return warnings)
         call = getattr(s, f"{version}ExitInitializationMode")
         return int(call(s.component))

@@ -12,6 +12,14 @@ CASES = {
         {**config["regimes"]["high_re"], "added_mass": "potential_flow"},
     ),
 }
+# the coupled high-Re swimmer and its decoupled twin of the same geometry: connections from
+# the boundary-integral solver, tabulated (results/<case>/connection_table.npz)
+COUPLED = {}
+for _model in ("coupled", "decoupled"):
+    _params = {k: v for k, v in config["regimes"]["high_re"].items() if k != "added_mass"}
+    _params.update(hydrodynamics=_model, joint_gap=config["coupled"]["joint_gap"])
+    COUPLED[f"high_re_{_model}"] = ("high_re", _params)
+CASES.update(COUPLED)
 REGIMES = ["low_re", "high_re"]
 
 
@@ -25,9 +33,20 @@ def case_regime(wildcards):
 
 
 def case_flags(wildcards):
-    """--param NAME=VALUE for every configured parameter of a case."""
+    """--param NAME=VALUE for every configured parameter of a case, and --table for the
+    tabulated (coupled) cases."""
     params = CASES[wildcards.case][1]
-    return " ".join(f"--param {k}={v}" for k, v in sorted(params.items()))
+    flags = " ".join(f"--param {k}={v}" for k, v in sorted(params.items()))
+    if wildcards.case in COUPLED:
+        flags += f" --table results/{wildcards.case}/connection_table.npz"
+    return flags
+
+
+def case_table(wildcards):
+    """The connection table a coupled case's steps read (none for closed forms)."""
+    if wildcards.case in COUPLED:
+        return [f"results/{wildcards.case}/connection_table.npz"]
+    return []
 
 
 # The Python files each step's code imports: inputs of the rules that run them, so a code
@@ -35,7 +54,8 @@ def case_flags(wildcards):
 # to it; script rules see only their own script).
 SOURCES = {
     "derivation": closure("swimgeom.derivation.cli"),
-    "model": closure("swimgeom.model.cli"),
+    "model": closure("swimgeom.model.cli", "swimgeom.hydrodynamics.table"),
+    "hydrodynamics": closure("swimgeom.hydrodynamics.cli"),
     "fmu_build": closure("swimgeom.fmu.build"),
     "fmu_check": closure("swimgeom.fmu.checks"),
     "figures": closure("swimgeom.figures.common"),

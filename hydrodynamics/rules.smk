@@ -1,0 +1,24 @@
+rule connection_table:
+    input:
+        # the solver takes the links' kinematics from the generated numpy module
+        derived="results/codegen/swimgeom_high_re.py",
+        code=SOURCES["hydrodynamics"],
+    output:
+        "results/{case}/connection_table.npz",
+    wildcard_constraints:
+        case="|".join(COUPLED),
+    log:
+        "logs/hydrodynamics/table_{case}.log",
+    benchmark:
+        "logs/benchmarks/hydrodynamics/table_{case}.tsv"
+    conda:
+        "../workflow/envs/swimgeom.yaml"
+    threads: workflow.cores
+    params:
+        flags=lambda w: " ".join(
+            f"--param {k}={v}" for k, v in sorted(CASES[w.case][1].items())
+        ),
+        points=config["coupled"]["table_points"],
+    shell:
+        "swimgeom table high_re {params.flags} --points {params.points}"
+        " --workers {threads} --out {output} > {log} 2>&1"
