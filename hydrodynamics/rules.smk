@@ -5,12 +5,12 @@ rule connection_table:
         code=SOURCES["hydrodynamics"],
     output:
         "results/{case}/connection_table.npz",
-    wildcard_constraints:
-        case="|".join(COUPLED),
     log:
         "logs/hydrodynamics/table_{case}.log",
     benchmark:
         "logs/benchmarks/hydrodynamics/table_{case}.tsv"
+    wildcard_constraints:
+        case="|".join(COUPLED),
     conda:
         "../workflow/envs/swimgeom.yaml"
     threads: workflow.cores

@@ -16,7 +16,9 @@ CASES = {
 # the boundary-integral solver, tabulated (results/<case>/connection_table.npz)
 COUPLED = {}
 for _model in ("coupled", "decoupled"):
-    _params = {k: v for k, v in config["regimes"]["high_re"].items() if k != "added_mass"}
+    _params = {
+        k: v for k, v in config["regimes"]["high_re"].items() if k != "added_mass"
+    }
     _params.update(hydrodynamics=_model, joint_gap=config["coupled"]["joint_gap"])
     COUPLED[f"high_re_{_model}"] = ("high_re", _params)
 CASES.update(COUPLED)
