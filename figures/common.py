@@ -45,6 +45,10 @@ def regime_title(data) -> str:
     if regime == "low_re":
         model = "RFT" if p["drag_model"] == "rft" else "kinematic snake"
         return f"low Re ({model}, r = {p['drag_ratio']:g})"
+    if p["hydrodynamics"] != "paper":
+        return (
+            f"high Re ({p['hydrodynamics']}, a/b = {p['aspect_ratio']:g}, gap {p['joint_gap']:g} L)"
+        )
     mass = {"paper": "", "potential_flow": ", potential-flow M_θ", "none": ", no added mass"}
     return f"high Re (ideal fluid, a/b = {p['aspect_ratio']:g}{mass[p['added_mass']]})"
 

@@ -194,3 +194,77 @@ rule fig8_high_re_optimal:
         "../workflow/envs/swimgeom.yaml"
     script:
         "fig8_high_re_optimal.py"
+
+
+rule fig10_coupled_heights:
+    input:
+        code=SOURCES["figures"],
+        fields=[
+            "results/high_re_decoupled/fields.npz",
+            "results/high_re_coupled/fields.npz",
+        ],
+    output:
+        report(
+            "results/figures/fig10_coupled_heights.png",
+            caption="captions/fig10_coupled_heights.rst",
+            category="Figures",
+        ),
+        "results/figures/fig10_coupled_heights.pdf",
+    log:
+        "logs/figures/fig10_coupled_heights.log",
+    benchmark:
+        "logs/benchmarks/figures/fig10_coupled_heights.tsv"
+    conda:
+        "../workflow/envs/swimgeom.yaml"
+    script:
+        "fig10_coupled_heights.py"
+
+
+rule fig11_coupled_purcell:
+    input:
+        code=SOURCES["figures"],
+        sweeps=expand("results/{case}/purcell_sweep.csv", case=HIGH_RE_CASES),
+        summaries=expand("results/{case}/summary.json", case=HIGH_RE_CASES),
+    output:
+        report(
+            "results/figures/fig11_coupled_purcell.png",
+            caption="captions/fig11_coupled_purcell.rst",
+            category="Figures",
+        ),
+        "results/figures/fig11_coupled_purcell.pdf",
+    log:
+        "logs/figures/fig11_coupled_purcell.log",
+    benchmark:
+        "logs/benchmarks/figures/fig11_coupled_purcell.tsv"
+    conda:
+        "../workflow/envs/swimgeom.yaml"
+    script:
+        "fig11_coupled_purcell.py"
+
+
+rule fig12_coupled_strokes:
+    input:
+        code=SOURCES["figures"],
+        fields=[
+            "results/high_re_decoupled/fields.npz",
+            "results/high_re_coupled/fields.npz",
+        ],
+        strokes=[
+            "results/high_re_decoupled/optimal_strokes.json",
+            "results/high_re_coupled/optimal_strokes.json",
+        ],
+    output:
+        report(
+            "results/figures/fig12_coupled_strokes.png",
+            caption="captions/fig12_coupled_strokes.rst",
+            category="Figures",
+        ),
+        "results/figures/fig12_coupled_strokes.pdf",
+    log:
+        "logs/figures/fig12_coupled_strokes.log",
+    benchmark:
+        "logs/benchmarks/figures/fig12_coupled_strokes.tsv"
+    conda:
+        "../workflow/envs/swimgeom.yaml"
+    script:
+        "fig12_coupled_strokes.py"

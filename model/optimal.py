@@ -170,7 +170,8 @@ def starts(order: int, scale: float) -> list[np.ndarray]:
 def optimize_stroke(
     objective: StrokeObjective, kind: str, bound: float, scale: float, max_iter: int = 200
 ) -> dict:
-    """Best stroke over all starts. kind: 'efficiency' (max Δx/S) or 'displacement' (max Δx)."""
+    """Best single-loop stroke over all starts. kind: 'efficiency' (max Δx/S) or 'displacement'
+    (max Δx)."""
     if kind not in ("efficiency", "displacement"):
         raise ValueError(f"objective kind must be 'efficiency' or 'displacement', got {kind!r}")
 
@@ -197,7 +198,9 @@ def optimize_stroke(
             options={"maxiter": max_iter, "ftol": 1e-12},
         )
         iterations += int(res.nit)
-        feasible = np.max(np.abs(dense @ res.x.reshape(-1, 2))) <= bound
+        curve = dense @ res.x.reshape(-1, 2)
+        # one loop per cycle: a stroke wound k times moves k times as far, a repeat, not a gait
+        feasible = np.max(np.abs(curve)) <= bound and abs(turning_number(curve)) == 1
         if feasible and (best is None or res.fun < best.fun):
             best = res
     if best is None:
@@ -235,6 +238,15 @@ def towing_coefficient(numeric) -> float:
     """c_tow = Ω₁₁[x, x] at r = 0: longitudinal drag (low Re) or effective mass (high Re) of the
     straight swimmer."""
     return float(numeric.omega(0.0, 0.0)[0, 0])
+
+
+def turning_number(samples: np.ndarray) -> int:
+    """Turns of the tangent round a closed sampled curve: ±1 for a single loop, ±k for a
+    loop wound k times, 0 for a figure eight."""
+    d = np.roll(samples, -1, axis=0) - samples
+    angle = np.arctan2(d[:, 1], d[:, 0])
+    turn = np.angle(np.exp(1j * (np.roll(angle, -1) - angle)))
+    return int(round(np.sum(turn) / (2 * np.pi)))
 
 
 def is_pinched(samples: np.ndarray) -> bool:

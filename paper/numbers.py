@@ -30,7 +30,7 @@ with np.load(inp.fields_paper) as a, np.load(inp.fields_potential_flow) as b:
 out["strokes"] = {}
 for path in inp.strokes:
     data = json.loads(Path(path).read_text())
-    out["strokes"][data["regime"]] = {
+    out["strokes"][Path(path).parent.name] = {
         "c_tow": data["c_tow"],
         "order": data["order"],
         "joint_limit": data["joint_limit"],
@@ -40,5 +40,14 @@ for path in inp.strokes:
             for name, o in data["objectives"].items()
         },
         **data["comparison"],
+    }
+# the coupled solver's accuracy as measured when each table was made
+out["tables"] = {}
+for path in inp.tables:
+    with np.load(path) as f:
+        report = json.loads(str(f["report"]))
+    # timings are left out for reproducible bytes
+    out["tables"][Path(path).parent.name] = {
+        k: v for k, v in report.items() if k not in ("solve_seconds", "seconds_per_shape_per_worker")
     }
 write_json(Path(snakemake.output[0]), out)

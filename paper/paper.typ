@@ -12,6 +12,9 @@
 #let low = N.cases.low_re
 #let high = N.cases.high_re
 #let pf = N.cases.high_re_potential_flow
+#let cp = N.cases.high_re_coupled
+#let dc = N.cases.high_re_decoupled
+#let tc = N.tables.high_re_coupled
 #let S = N.strokes
 #let r(x, d: 3) = str(calc.round(x, digits: d))
 #let pct(x) = str(calc.round(100 * x, digits: 2)) + " %"
@@ -183,6 +186,51 @@ $rho (a^2 - b^2)^2$, the peak of $|"curl" arrow(A)^theta|$ changes from
 #r(pf.peak_dx, d: 4) body lengths per cycle at $a = #r(pf.peak_amplitude, d: 6)$ rad (@fig9).
 
 #fig("fig9_added_mass", [Printed versus potential-flow rotational added mass.]) <fig9>
+
+= Hydrodynamic coupling at high Re
+
+The paper names the coupled models as its future work. We solve them for the high-Re swimmer:
+three ellipses of aspect ratio #cp.parameters.aspect_ratio in 2D potential flow, each of
+semi-major axis $a = L (1 - g slash 2)$ with a gap $g = #cp.parameters.joint_gap L$ between
+neighbouring tips in the straight shape, links at the fluid density. The coupled added mass
+comes from a boundary-integral solution of the exterior Neumann problems: the trapezoidal rule
+on each ellipse's parameter, the exact double-layer operator of an ellipse on itself, and the
+shape derivatives of the linear system taken exactly (`docs/coupled.md`). At
+#tc.nodes_per_ellipse nodes per ellipse, chosen automatically, $A$ and $partial A$ agree with
+the next resolution to #sci(tc.solver_accuracy) at the hardest shapes. The links may bend to
+$plus.minus #r(tc.valid_half_width, d: 3)$ rad on both joints before they come closer than
+the solver resolves; the grids use $plus.minus #r(tc.half_width, d: 3)$ rad, where no two
+links come within half the gap. There the connection is tabulated on a
+#tc.points_per_axis × #tc.points_per_axis Chebyshev grid whose interpolation error, measured
+at random shapes against fresh solves, is #sci(tc.interpolation_error.A) on $A$. The
+"decoupled" twin has the same ellipses, each with its isolated potential-flow added mass.
+
+#let gain = (cp.peak_dx - dc.peak_dx) / dc.peak_dx
+#let geometry = (dc.peak_dx - pf.peak_dx) / pf.peak_dx
+#let ce = N.strokes.high_re_coupled
+#let de = N.strokes.high_re_decoupled
+Coupling raises the Purcell peak from #r(dc.peak_dx, d: 4) to #r(cp.peak_dx, d: 4) body
+lengths per cycle (#pct(gain)) and moves it from $a = #r(dc.peak_amplitude, d: 3)$ to
+$#r(cp.peak_amplitude, d: 3)$ rad, while the gap alone changes it by only #pct(geometry)
+against the paper's geometry with the same added-mass model (@fig11).
+#if cp.sign_reversal_amplitude == none [No reversal occurs inside the grid: the paper's
+reversal near $a = #r(pf.sign_reversal_amplitude, d: 2)$ rad lies beyond its
+$#r(tc.half_width, d: 2)$ rad, close to the end of the valid shapes at
+$#r(tc.valid_half_width, d: 2)$ rad, where the head and tail links of the C-shaped swimmer
+come within $0.01 a$ of each other.] else [The reversal moves to $a = #r(cp.sign_reversal_amplitude, d: 3)$ rad.]
+The most efficient stroke is larger and moves further, $d = #r(ce.efficiency.distance, d: 4)$
+against #r(de.efficiency.distance, d: 4) body lengths per cycle, at a lower
+$d slash S$, #r(ce.efficiency.efficiency, d: 4) against #r(de.efficiency.efficiency, d: 4)
+(@fig12). What does not change is the picture: the x height function keeps its single diagonal
+well, #if not ce.efficiency.pinched and not de.efficiency.pinched [the most efficient strokes
+of both are convex loops along it,] the differences concentrate where the links come close, at
+the corners of the shape space (@fig10), and within the joint limit $|alpha_i| <=
+#ce.joint_limit$ rad the largest displacement per cycle changes only from
+#r(de.max_displacement.distance, d: 4) to #r(ce.max_displacement.distance, d: 4).
+
+#fig("fig10_coupled_heights", [Height functions, decoupled versus coupled ellipses.]) <fig10>
+#fig("fig11_coupled_purcell", [Purcell sweep: coupling and geometry.], width: 80%) <fig11>
+#fig("fig12_coupled_strokes", [Most efficient strokes, decoupled and coupled.]) <fig12>
 
 = Errata
 

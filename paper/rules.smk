@@ -8,8 +8,11 @@ FIGURES = [
     "fig7_optimal_stroke",
     "fig8_high_re_optimal",
     "fig9_added_mass",
+    "fig10_coupled_heights",
+    "fig11_coupled_purcell",
+    "fig12_coupled_strokes",
 ]
-SUMMARY_CASES = ["low_re", "high_re", "high_re_potential_flow"]
+SUMMARY_CASES = ["low_re", *HIGH_RE_CASES]
 
 
 rule numbers:
@@ -19,7 +22,10 @@ rule numbers:
         coordinates=expand(
             "results/{case}/optimized_coordinates.npz", case=SUMMARY_CASES
         ),
-        strokes=expand("results/{regime}/optimal_strokes.json", regime=REGIMES),
+        strokes=expand(
+            "results/{case}/optimal_strokes.json", case=["low_re", "high_re", *COUPLED]
+        ),
+        tables=expand("results/{case}/connection_table.npz", case=COUPLED),
         fields_paper="results/high_re/fields.npz",
         fields_potential_flow="results/high_re_potential_flow/fields.npz",
     output:

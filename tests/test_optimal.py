@@ -114,3 +114,17 @@ def test_pinch_detection():
     assert not optimal.is_pinched(np.column_stack([np.cos(t), 0.5 * np.sin(t)]))
     r = 1 + 0.7 * np.cos(2 * t)  # a peanut: waist at θ = ±π/2
     assert optimal.is_pinched(np.column_stack([r * np.cos(t), r * np.sin(t)]))
+
+
+def test_turning_number_counts_loops():
+    """Single loops are ±1 (the optimizer's feasibility), wound loops ±k, figure eights 0: a
+    stroke traced three times per cycle moves three times as far and must not win."""
+    from swimgeom.model.optimal import turning_number
+
+    t = np.linspace(0, 1, 512, endpoint=False)[:, None]
+    loop = np.hstack([np.cos(2 * np.pi * t), 0.5 * np.sin(2 * np.pi * t)])
+    assert turning_number(loop) == 1 and turning_number(loop[::-1]) == -1
+    thrice = np.hstack([np.cos(6 * np.pi * t), np.sin(6 * np.pi * t)])
+    assert turning_number(thrice) == 3
+    eight = np.hstack([np.sin(2 * np.pi * t), np.sin(4 * np.pi * t)])
+    assert turning_number(eight) == 0

@@ -263,3 +263,7 @@ def test_every_number_in_numbers_json_comes_from_its_result(clean_run):
                 assert quoted[name][key] == o[key], (regime, name, key)
         for name, o in data["comparison"].items():
             assert quoted[name] == o
+    for case, quoted in numbers["tables"].items():
+        with np.load(repo / f"results/{case}/connection_table.npz") as f:
+            report = json.loads(str(f["report"]))
+        assert quoted == {k: v for k, v in report.items() if "seconds" not in k}

@@ -22,6 +22,8 @@ for _model in ("coupled", "decoupled"):
     _params.update(hydrodynamics=_model, joint_gap=config["coupled"]["joint_gap"])
     COUPLED[f"high_re_{_model}"] = ("high_re", _params)
 CASES.update(COUPLED)
+# the high-Re cases the coupling comparison puts side by side (figure 11, the paper)
+HIGH_RE_CASES = ["high_re", "high_re_potential_flow", *COUPLED]
 REGIMES = ["low_re", "high_re"]
 
 
