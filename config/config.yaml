@@ -10,7 +10,7 @@ regimes:
     fluid_density: 1
     added_mass: paper # the workflow always runs the potential-flow variant beside it
 coupled:
-  # hydrodynamically coupled high-Re swimmer (docs/coupled.md), beside its decoupled twin of the
+  # hydrodynamically coupled high-Re swimmer (hydrodynamics/coupled.md), beside its decoupled twin of the
   # same geometry; both take the high_re length, aspect ratio and fluid density above
   joint_gap: 0.1 # tip-to-tip gap of neighbouring links when straight, in link half-lengths
   table_points: 33 # Chebyshev nodes per axis of the tabulated connection (error in the log)

@@ -11,6 +11,7 @@ log_to(snakemake)
 inp = snakemake.input
 fig, ax = plt.subplots(figsize=(7.0, 4.4), layout="constrained")
 
+
 def style(params: dict) -> tuple[str, str, str]:
     """Label, colour and line style of a case, from the parameters its summary records."""
     model, gap = params.get("hydrodynamics", "paper"), params.get("joint_gap")

@@ -1,8 +1,9 @@
 """Build ThreeLinkSwimmer.fmu (FMI 2.0) and ThreeLinkSwimmer-fmi3.fmu (FMI 3.0), each for
 co-simulation and model exchange.
 
-Inputs: the generated C of both regimes (``swimgeom codegen``) and the optimized-coordinate
-tables of low Re, high Re (paper added mass) and high Re (potential flow). FMI headers come
+Inputs: the generated C of both regimes (``swimgeom codegen``), the optimized-coordinate
+tables of low Re, high Re (paper added mass), high Re (potential flow) and high Re coupled, and
+the coupled connection's table (``swimgeom table``, regime 3). FMI headers come
 from the installed fmpy package. Binaries: linux64 with the system C compiler (warnings as
 errors, hidden symbols, libc/libm only); win64 with Debian's mingw-w64 when it is installed.
 The zip archives and binaries are deterministic (sorted entries, fixed timestamps, no temporary
@@ -22,6 +23,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import fmpy
+import numpy as np
 
 from swimgeom.derivation.parameters import STRUCTURAL, canonical
 from swimgeom.files.write import check_writable, write_atomic
@@ -30,7 +32,7 @@ from swimgeom.model.formats import read_coordinates
 
 from . import variables
 from .documentation import index_html
-from .tables import beta_tables_h
+from .tables import beta_tables_h, coupled_table_h
 
 SRC = Path(__file__).parent / "src"
 HEADERS = Path(fmpy.__file__).parent / "c-code"
@@ -39,7 +41,14 @@ CFLAGS = ["-std=c99", "-O2", "-Wall", "-Wextra", "-Werror", "-fvisibility=hidden
 MINGW = "x86_64-w64-mingw32-gcc"
 DESCRIPTION = "Three-link swimmer (Hatton & Choset)"
 #: the swimmer each optimized-coordinates file must be (numeric parameters may differ)
-TABLE_CASES = (("low_re", {}), ("high_re", {}), ("high_re", {"added_mass": "potential_flow"}))
+TABLE_CASES = (
+    ("low_re", {}),
+    ("high_re", {}),
+    ("high_re", {"added_mass": "potential_flow"}),
+    ("high_re", {"hydrodynamics": "coupled"}),
+)
+#: what identifies the swimmer of a table (the rest are numbers the FMU takes as parameters)
+KIND = {"low_re": STRUCTURAL["low_re"], "high_re": (*STRUCTURAL["high_re"], "hydrodynamics")}
 
 
 def say(message: str) -> None:
@@ -50,6 +59,7 @@ COMMON_SOURCES = (
     "instance.c",
     "swimmer.c",
     "beta_table.c",
+    "coupled_table.c",
     "swimgeom_low_re.c",
     "swimgeom_high_re.c",
 )
@@ -117,9 +127,10 @@ def _compile_all(src: Path, platforms: list[Platform]) -> dict[tuple[str, int], 
 
 
 def _read_tables(coordinates: list[Path]) -> list[tuple[dict, OptimizedCoordinates]]:
-    """(parameters, optimized coordinates) of the three files, checked to be the low-Re,
-    high-Re (paper added mass) and high-Re (potential-flow) swimmers the FMU holds, with one
-    aspect ratio and links at the fluid density, as the FMU's parameters can express."""
+    """(parameters, optimized coordinates) of the four files, checked to be the low-Re,
+    high-Re (paper added mass), high-Re (potential-flow) and coupled high-Re swimmers the FMU
+    holds, with one aspect ratio and links at the fluid density, as the FMU's parameters can
+    express."""
     if len(coordinates) != len(TABLE_CASES):
         raise ValueError(
             f"expected {len(TABLE_CASES)} optimized-coordinate files, got {len(coordinates)}"
@@ -127,11 +138,11 @@ def _read_tables(coordinates: list[Path]) -> list[tuple[dict, OptimizedCoordinat
     read = []
     for path, (want, options) in zip(coordinates, TABLE_CASES, strict=True):
         regime, params, coords = read_coordinates(path)
-        need = {k: canonical(want, **options)[k] for k in STRUCTURAL[want]}
+        need = {k: canonical(want, **options)[k] for k in KIND[want]}
         if regime != want or any(params[k] != v for k, v in need.items()):
             raise ValueError(
                 f"{path} is for {regime} with {params}; the FMU needs {want} with {need} here "
-                "(files in the order: low Re, high Re paper, high Re potential flow)"
+                "(files in the order: low Re, high Re paper, high Re potential flow, coupled)"
             )
         if params.get("body_density") is not None:
             raise ValueError(
@@ -159,17 +170,37 @@ def _zip(folder: Path, target: Path) -> None:
     write_atomic(target, buffer.getvalue())
 
 
-def build(codegen: Path, coordinates: list[Path], out: Path) -> list[Path]:
+def _read_coupled(path: Path, params: dict) -> str:
+    """coupled_table.h from a connection table made for the coupled swimmer's parameters."""
+    from swimgeom.hydrodynamics.table import KEYS, load
+
+    load(path, params)  # refused unless made for these parameters
+    with np.load(path, allow_pickle=False) as f:
+        return coupled_table_h({k: f[k] for k in KEYS}, canonical("high_re", **params))
+
+
+def build(codegen: Path, coordinates: list[Path], table: Path, out: Path) -> list[Path]:
     """Both FMUs under ``out`` (see the module docstring); returns their paths."""
     for name in FMUS.values():
         check_writable(out / name)
     read = _read_tables(coordinates)
-    starts = {"drag_ratio": read[0][0]["drag_ratio"], "aspect_ratio": read[1][0]["aspect_ratio"]}
+    coupled = _read_coupled(table, read[3][0])
+    if read[3][0]["aspect_ratio"] != read[1][0]["aspect_ratio"]:
+        raise ValueError(
+            f"{coordinates[3]} is for aspect ratio {read[3][0]['aspect_ratio']:g}, the high-Re "
+            f"tables for {read[1][0]['aspect_ratio']:g}; the FMU has one aspect_ratio"
+        )
+    starts = {
+        "drag_ratio": read[0][0]["drag_ratio"],
+        "aspect_ratio": read[1][0]["aspect_ratio"],
+        "joint_gap": read[3][0]["joint_gap"],
+    }
     generated = {name: (codegen / name).read_text() for name in GENERATED}
     beta = beta_tables_h([c for _, c in read], [p["length"] for p, _ in read], starts)
     payload = (
         "".join(generated.values())
         + beta
+        + coupled
         + "".join(p.read_text() for p in sorted(SRC.glob("*.[ch]")))
     )
     payload += repr(variables.VARIABLES)
@@ -191,12 +222,20 @@ def build(codegen: Path, coordinates: list[Path], out: Path) -> list[Path]:
         for n, text in generated.items():
             (src / n).write_text(text)
         (src / "beta_tables.h").write_text(beta)
+        (src / "coupled_table.h").write_text(coupled)
         (src / "config.h").write_text(variables.config_h(token, starts))
         binaries = _compile_all(src, platforms)
         for fmi, name in FMUS.items():
             root = work / f"fmi{fmi}"
             (root / "sources").mkdir(parents=True)
-            shipped = {*_sources(fmi), *GENERATED, *OUR_HEADERS, "beta_tables.h", "config.h"}
+            shipped = {
+                *_sources(fmi),
+                *GENERATED,
+                *OUR_HEADERS,
+                "beta_tables.h",
+                "coupled_table.h",
+                "config.h",
+            }
             for s in sorted(shipped):
                 shutil.copy2(src / s, root / "sources" / s)
             if fmi == 2:

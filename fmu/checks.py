@@ -51,8 +51,16 @@ def simulate_purcell(
     return {name: float(r[name][-1]) for name in ("x", "y", "theta", "x_opt", "y_opt", "theta_opt")}
 
 
-def python_purcell(regime: int, amplitude: float, tol: float = 1e-12, **params) -> list[float]:
-    numeric = numeric_swimmer(REGIMES[regime], **params)
+def python_purcell(
+    regime: int, amplitude: float, tol: float = 1e-12, table: Path | None = None, **params
+) -> list[float]:
+    """The Python model's Purcell cycle (regime 3: the coupled connection ``table``)."""
+    if regime == 3:
+        from swimgeom.hydrodynamics.table import load
+
+        numeric = load(table, {**params, "hydrodynamics": "coupled"})
+    else:
+        numeric = numeric_swimmer(REGIMES[regime], **params)
     return gait.integrate(
         gait.original_frame(numeric), strokes.purcell_square(amplitude), tol=tol
     ).displacement.tolist()
@@ -66,12 +74,21 @@ def start_parameters(md) -> dict[int, dict[str, float]]:
     return {
         1: {**shared, "drag_ratio": float(start["drag_ratio"])},
         2: {**shared, "aspect_ratio": float(start["aspect_ratio"])},
+        3: {
+            **shared,
+            "aspect_ratio": float(start["aspect_ratio"]),
+            "joint_gap": float(start["joint_gap"]),
+        },
     }
 
 
-def run_checks(fmus: list[Path], out: Path, amplitude: float = 1.0) -> dict:
-    """Validate each FMU and run a Purcell cycle against the Python model; a one-line summary
-    per FMU on stdout, the details in ``out`` (JSON)."""
+def run_checks(
+    fmus: list[Path], out: Path, table: Path | None = None, amplitude: float = 1.0
+) -> dict:
+    """Validate each FMU and run a Purcell cycle against the Python model, in every regime
+    (the coupled regime 3 against the Python interpolant of ``table``, the connection table
+    the FMUs were built from; skipped without it); a one-line summary per FMU on stdout, the
+    details in ``out`` (JSON)."""
     check_writable(out)
     for fmu in fmus:  # a file that is no FMU at all: one message before any work
         try:
@@ -91,15 +108,16 @@ def run_checks(fmus: list[Path], out: Path, amplitude: float = 1.0) -> dict:
         md = fmpy.read_model_description(str(fmu))
         params = start_parameters(md)
         kinds = {"CoSimulation": 1e-8, **({"ModelExchange": 1e-7} if md.modelExchange else {})}
-        for regime in REGIMES:
+        for regime in [*REGIMES, *([3] if table is not None else [])]:
             case = (regime, tuple(sorted(params[regime].items())))
             if case not in references:
-                references[case] = python_purcell(regime, amplitude, **params[regime])
+                references[case] = python_purcell(regime, amplitude, table=table, **params[regime])
             ref = references[case]
             for kind, tol in kinds.items():
                 got = simulate_purcell(fmu, regime, amplitude, kind=kind)
                 err = max(abs(got[k] - v) for k, v in zip(("x", "y", "theta"), ref, strict=True))
-                key = REGIMES[regime] + ("" if kind == "CoSimulation" else "_model_exchange")
+                name = REGIMES.get(regime, "high_re_coupled")
+                key = name + ("" if kind == "CoSimulation" else "_model_exchange")
                 sims[key] = {"fmu": got, "python": ref, "max_abs_difference": err}
                 if err > tol:
                     failures.append(f"{fmu.name} {key}: Purcell displacement differs by {err:.3g}")

@@ -9,14 +9,17 @@ from pathlib import Path
 def build_cmd(args) -> int:
     from . import build as fmu_build
 
-    fmu_build.build(Path(args.codegen), [Path(p) for p in args.coordinates], Path(args.out))
+    fmu_build.build(
+        Path(args.codegen), [Path(p) for p in args.coordinates], Path(args.table), Path(args.out)
+    )
     return 0
 
 
 def check_cmd(args) -> int:
     from . import checks
 
-    checks.run_checks([Path(p) for p in args.fmu], Path(args.out))
+    table = None if args.table is None else Path(args.table)
+    checks.run_checks([Path(p) for p in args.fmu], Path(args.out), table)
     return 0
 
 
@@ -27,14 +30,22 @@ def add_commands(sub) -> None:
     b.add_argument("--codegen", default="results/codegen", help="folder of the generated C")
     b.add_argument(
         "--coordinates",
-        nargs=3,
+        nargs=4,
         required=True,
-        metavar=("LOW_RE", "HIGH_RE", "HIGH_RE_POTENTIAL_FLOW"),
-        help="optimized_coordinates.npz of the three cases",
+        metavar=("LOW_RE", "HIGH_RE", "HIGH_RE_POTENTIAL_FLOW", "HIGH_RE_COUPLED"),
+        help="optimized_coordinates.npz of the four cases",
+    )
+    b.add_argument(
+        "--table",
+        required=True,
+        help="connection_table.npz of the coupled case (regime 3)",
     )
     b.add_argument("--out", default="results/fmu")
     b.set_defaults(func=build_cmd)
     c = s.add_parser("check", help="validators and a Purcell cycle against the Python model")
     c.add_argument("fmu", nargs="+")
+    c.add_argument(
+        "--table", help="connection_table.npz the FMUs were built from (checks regime 3 too)"
+    )
     c.add_argument("--out", required=True, help="JSON report")
     c.set_defaults(func=check_cmd)

@@ -5,8 +5,9 @@ rule fmu_build:
         ),
         coordinates=expand(
             "results/{case}/optimized_coordinates.npz",
-            case=["low_re", "high_re", "high_re_potential_flow"],
+            case=["low_re", "high_re", "high_re_potential_flow", "high_re_coupled"],
         ),
+        table="results/high_re_coupled/connection_table.npz",
         code=SOURCES["fmu_build"] + glob.glob("fmu/src/*.[ch]"),
     output:
         fmi2="results/fmu/ThreeLinkSwimmer.fmu",
@@ -19,13 +20,14 @@ rule fmu_build:
         "../workflow/envs/swimgeom.yaml"
     shell:
         "swimgeom fmu build --codegen results/codegen --coordinates {input.coordinates}"
-        " --out results/fmu > {log} 2>&1"
+        " --table {input.table} --out results/fmu > {log} 2>&1"
 
 
 rule fmu_check:
     input:
         fmi2="results/fmu/ThreeLinkSwimmer.fmu",
         fmi3="results/fmu/ThreeLinkSwimmer-fmi3.fmu",
+        table="results/high_re_coupled/connection_table.npz",
         code=SOURCES["fmu_check"],
     output:
         "results/fmu/checks.json",
@@ -36,4 +38,5 @@ rule fmu_check:
     conda:
         "../workflow/envs/swimgeom.yaml"
     shell:
-        "swimgeom fmu check {input.fmi2} {input.fmi3} --out {output} > {log} 2>&1"
+        "swimgeom fmu check {input.fmi2} {input.fmi3} --table {input.table}"
+        " --out {output} > {log} 2>&1"

@@ -39,16 +39,18 @@ VARIABLES: tuple[Variable, ...] = (
         "regime",
         1,
         "",
-        "1 = low Reynolds number (resistive force theory), 2 = high Reynolds number (ideal fluid)",
+        "1 = low Reynolds number (resistive force theory), 2 = high Reynolds number (ideal fluid, "
+        "each link alone), 3 = high Reynolds number, links coupled through the 2D potential flow "
+        "(tabulated for the built design: aspect_ratio, joint_gap)",
         "Integer",
         1,
-        2,
+        3,
     ),
     _p(
         "added_mass",
         1,
         "",
-        "high Re rotational added mass: 1 = as printed in the paper rho(a^2-b^2)^2, 2 = potential flow rho*pi*(a^2-b^2)^2/8",
+        "regime 2 rotational added mass: 1 = as printed in the paper rho(a^2-b^2)^2, 2 = potential flow rho*pi*(a^2-b^2)^2/8 (regime 3 solves the flow)",
         "Integer",
         1,
         2,
@@ -66,6 +68,13 @@ VARIABLES: tuple[Variable, ...] = (
     _p("drag_ratio", 2.0, "1", "low Re: lateral / longitudinal drag ratio r"),
     _p("aspect_ratio", 10.0, "1", "high Re: semi-axes ratio a/b of each elliptical link"),
     _p("fluid_density", 1.0, "kg/m2", "high Re: fluid density (links at the same density)"),
+    _p(
+        "joint_gap",
+        0.1,
+        "1",
+        "regime 3: tip-to-tip gap of neighbouring links when straight, in link half-lengths "
+        "(regimes 1, 2: the paper's links touch, gap 0; this parameter is not used)",
+    ),
     _p(
         "alpha1_start",
         0.0,
@@ -164,6 +173,7 @@ VALUE_REFERENCES = {
     "der(x)": 34,
     "der(y)": 35,
     "der(theta)": 36,
+    "joint_gap": 37,
 }
 if (
     set(VALUE_REFERENCES) != {v.name for v in VARIABLES}
@@ -248,8 +258,12 @@ def parameter_spans() -> dict[str, tuple[float, float, float]]:
     checks, the FMU's checks and the model description's min/max."""
 
     table = {**PARAMETERS["low_re"], **PARAMETERS["high_re"]}
+
+    def exclusive(p) -> float:  # no exclusive bound: the span's own low end decides
+        return float(p.minimum) if p.minimum is not None else -1.7976931348623157e308
+
     return {
-        v.name: (float(table[v.name].minimum), *(float(x) for x in table[v.name].span))
+        v.name: (exclusive(table[v.name]), *(float(x) for x in table[v.name].span))
         for v in VARIABLES
         if v.causality == "parameter" and v.type == "Real" and v.name in table
     }
@@ -332,9 +346,14 @@ DEPENDENCIES = {
 }
 
 
-def _dependencies(v: Variable) -> str:
-    """dependencies and dependenciesKind attributes (value references = FMI 2 indices)."""
-    deps = [value_reference(by_name(n)) for n in DEPENDENCIES[v.name]]
+def fmi2_index(v: Variable) -> int:
+    """FMI 2 ModelStructure index: the 1-based position among the ScalarVariables."""
+    return VARIABLES.index(v) + 1
+
+
+def _dependencies(v: Variable, ref=fmi2_index) -> str:
+    """dependencies and dependenciesKind attributes (FMI 2 indices, or ``ref`` of FMI 3)."""
+    deps = [ref(by_name(n)) for n in DEPENDENCIES[v.name]]
     return (
         f'dependencies="{" ".join(map(str, deps))}" '
         f'dependenciesKind="{" ".join(["dependent"] * len(deps))}"'
@@ -342,7 +361,7 @@ def _dependencies(v: Variable) -> str:
 
 
 def _fmi2_unknown(v: Variable) -> str:
-    return f'      <Unknown index="{value_reference(v)}" {_dependencies(v)}/>'
+    return f'      <Unknown index="{fmi2_index(v)}" {_dependencies(v)}/>'
 
 
 def model_description_fmi2(
@@ -392,7 +411,7 @@ def model_description_fmi2(
         "    </Derivatives>",
         "    <InitialUnknowns>",
         *[
-            f'      <Unknown index="{value_reference(v)}"/>'
+            f'      <Unknown index="{fmi2_index(v)}"/>'
             for v in VARIABLES
             if v.causality == "output" or v.derivative is not None
         ],
@@ -433,7 +452,9 @@ def model_description_fmi3(guid_text: str, documentation: str, starts: dict[str,
         ("ContinuousStateDerivative", [v for v in VARIABLES if v.derivative is not None]),
     ):
         for v in vs:
-            out.append(f'    <{element} valueReference="{value_reference(v)}" {_dependencies(v)}/>')
+            out.append(
+                f'    <{element} valueReference="{value_reference(v)}" {_dependencies(v, value_reference)}/>'
+            )
     for v in VARIABLES:
         if v.causality == "output" or v.derivative is not None:
             out.append(f'    <InitialUnknown valueReference="{value_reference(v)}"/>')

@@ -1,4 +1,5 @@
-"""Numerically computed connections: the hydrodynamically coupled swimmers (docs/coupled.md).
+"""Numerically computed connections: the hydrodynamically coupled swimmers (model, method and
+measured accuracy: ``hydrodynamics/coupled.md``).
 
 :func:`swimmer` gives an object with the interface of the closed-form
 :class:`swimgeom.derivation.numeric.NumericSwimmer` (``geometry``, ``connection``, ``metric``,

@@ -1,10 +1,10 @@
 """Planar potential flow round rigid ellipses: the coupled added-mass matrix and its exact
 derivatives with respect to the bodies' poses, by a spectrally accurate boundary-integral method.
 
-Problem (see docs/coupled.md): fluid of density ρ at rest at infinity, zero circulation, no
-penetration. The Kirchhoff potential φ_jl has ∂φ/∂n = n_l (l = x, y in body j's frame) or
-(r − c_j) × n (l = rotation) on body j and 0 on the others; n points out of the body into the
-fluid. M_(ik)(jl) = −ρ ∮_i φ_jl ∂φ_ik/∂n ds (kinetic energy ½ VᵀMV).
+Problem (see hydrodynamics/coupled.md): fluid of density ρ at rest at infinity, zero
+circulation, no penetration. The Kirchhoff potential φ_jl has ∂φ/∂n = n_l (l = x, y in body
+j's frame) or (r − c_j) × n (l = rotation) on body j and 0 on the others; n points out of the
+body into the fluid. M_(ik)(jl) = −ρ ∮_i φ_jl ∂φ_ik/∂n ds (kinetic energy ½ VᵀMV).
 
 Method: Green's representation of the decaying exterior solution on the boundary,
 ½φ − Kφ = −S ∂φ/∂n, with K the double layer (kernel ∂Φ/∂n_y, Φ = −ln|x − y|/2π) and S the

@@ -48,6 +48,8 @@ for path in inp.tables:
         report = json.loads(str(f["report"]))
     # timings are left out for reproducible bytes
     out["tables"][Path(path).parent.name] = {
-        k: v for k, v in report.items() if k not in ("solve_seconds", "seconds_per_shape_per_worker")
+        k: v
+        for k, v in report.items()
+        if k not in ("solve_seconds", "seconds_per_shape_per_worker")
     }
 write_json(Path(snakemake.output[0]), out)

@@ -195,7 +195,7 @@ semi-major axis $a = L (1 - g slash 2)$ with a gap $g = #cp.parameters.joint_gap
 neighbouring tips in the straight shape, links at the fluid density. The coupled added mass
 comes from a boundary-integral solution of the exterior Neumann problems: the trapezoidal rule
 on each ellipse's parameter, the exact double-layer operator of an ellipse on itself, and the
-shape derivatives of the linear system taken exactly (`docs/coupled.md`). At
+shape derivatives of the linear system taken exactly (`hydrodynamics/coupled.md`). At
 #tc.nodes_per_ellipse nodes per ellipse, chosen automatically, $A$ and $partial A$ agree with
 the next resolution to #sci(tc.solver_accuracy) at the hardest shapes. The links may bend to
 $plus.minus #r(tc.valid_half_width, d: 3)$ rad on both joints before they come closer than
@@ -205,27 +205,33 @@ links come within half the gap. There the connection is tabulated on a
 at random shapes against fresh solves, is #sci(tc.interpolation_error.A) on $A$. The
 "decoupled" twin has the same ellipses, each with its isolated potential-flow added mass.
 
-#let gain = (cp.peak_dx - dc.peak_dx) / dc.peak_dx
-#let geometry = (dc.peak_dx - pf.peak_dx) / pf.peak_dx
 #let ce = N.strokes.high_re_coupled
 #let de = N.strokes.high_re_decoupled
-Coupling raises the Purcell peak from #r(dc.peak_dx, d: 4) to #r(cp.peak_dx, d: 4) body
-lengths per cycle (#pct(gain)) and moves it from $a = #r(dc.peak_amplitude, d: 3)$ to
-$#r(cp.peak_amplitude, d: 3)$ rad, while the gap alone changes it by only #pct(geometry)
-against the paper's geometry with the same added-mass model (@fig11).
-#if cp.sign_reversal_amplitude == none [No reversal occurs inside the grid: the paper's
-reversal near $a = #r(pf.sign_reversal_amplitude, d: 2)$ rad lies beyond its
-$#r(tc.half_width, d: 2)$ rad, close to the end of the valid shapes at
-$#r(tc.valid_half_width, d: 2)$ rad, where the head and tail links of the C-shaped swimmer
-come within $0.01 a$ of each other.] else [The reversal moves to $a = #r(cp.sign_reversal_amplitude, d: 3)$ rad.]
-The most efficient stroke is larger and moves further, $d = #r(ce.efficiency.distance, d: 4)$
-against #r(de.efficiency.distance, d: 4) body lengths per cycle, at a lower
+#if cp.peak_dx != none and dc.peak_dx != none and pf.peak_dx != none [
+  Coupling raises the Purcell peak from #r(dc.peak_dx, d: 4) to #r(cp.peak_dx, d: 4) body
+  lengths per cycle (#pct((cp.peak_dx - dc.peak_dx) / dc.peak_dx)) and moves it from
+  $a = #r(dc.peak_amplitude, d: 3)$ to $#r(cp.peak_amplitude, d: 3)$ rad, while the gap alone
+  changes it by only #pct((dc.peak_dx - pf.peak_dx) / pf.peak_dx) against the paper's geometry
+  with the same added-mass model (@fig11).
+] else [
+  The sampled amplitudes do not bracket the Purcell peak of every model in this configuration
+  (@fig11).
+]
+#if cp.sign_reversal_amplitude == none [No reversal occurs inside the grid#if pf.sign_reversal_amplitude != none [: the paper's reversal near
+$a = #r(pf.sign_reversal_amplitude, d: 2)$ rad lies beyond the grid's $#r(tc.half_width, d: 2)$ rad,
+close to the end of the valid shapes at $#r(tc.valid_half_width, d: 2)$ rad, where the head
+and tail links of the C-shaped swimmer come within $0.01 a$ of each other].] else [The reversal
+moves to $a = #r(cp.sign_reversal_amplitude, d: 3)$ rad.]
+The most efficient coupled stroke moves
+#if ce.efficiency.distance > de.efficiency.distance [further] else [less far],
+$d = #r(ce.efficiency.distance, d: 4)$ against #r(de.efficiency.distance, d: 4) body lengths
+per cycle, at #if ce.efficiency.efficiency < de.efficiency.efficiency [a lower] else [a higher]
 $d slash S$, #r(ce.efficiency.efficiency, d: 4) against #r(de.efficiency.efficiency, d: 4)
 (@fig12). What does not change is the picture: the x height function keeps its single diagonal
 well, #if not ce.efficiency.pinched and not de.efficiency.pinched [the most efficient strokes
 of both are convex loops along it,] the differences concentrate where the links come close, at
 the corners of the shape space (@fig10), and within the joint limit $|alpha_i| <=
-#ce.joint_limit$ rad the largest displacement per cycle changes only from
+#ce.joint_limit$ rad the largest displacement per cycle goes from
 #r(de.max_displacement.distance, d: 4) to #r(ce.max_displacement.distance, d: 4).
 
 #fig("fig10_coupled_heights", [Height functions, decoupled versus coupled ellipses.]) <fig10>

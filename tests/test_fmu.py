@@ -19,6 +19,8 @@ from swimgeom.derivation.codegen import c_prefix, generate_c
 from swimgeom.derivation.numeric import numeric_swimmer
 from swimgeom.fmu import build as fmu_build
 from swimgeom.fmu import checks
+from swimgeom.hydrodynamics.table import build as build_table
+from swimgeom.hydrodynamics.table import load as load_table
 from swimgeom.model import analysis, formats, gait, se2, strokes
 from swimgeom.model.fields import Grid
 
@@ -47,12 +49,21 @@ def built(tmp_path_factory):
         header, source = generate_c(d)
         (codegen / f"{c_prefix(d)}.h").write_text(header)
         (codegen / f"{c_prefix(d)}.c").write_text(source)
+    # a small coupled connection table (regime 3), as the workflow's table step makes
+    table = root / "connection_table.npz"
+    coupled = fmu_build.TABLE_CASES[3][1]
+    formats.save_npz(table, **build_table(coupled, 11, workers=1))
     coords = []
-    for name, (regime, params) in zip(("low", "high", "pf"), fmu_build.TABLE_CASES, strict=True):
+    names = ("low", "high", "pf", "coupled")
+    for name, (regime, params) in zip(names, fmu_build.TABLE_CASES, strict=True):
         path = root / f"{name}.npz"
-        analysis.run_optimize(regime, params, Grid(31), path)
+        if "hydrodynamics" in params:
+            grid = Grid(31, load_table(table, params).half_width)
+            analysis.run_optimize(regime, params, grid, path, table)
+        else:
+            analysis.run_optimize(regime, params, Grid(31), path)
         coords.append(path)
-    fmi2, fmi3 = fmu_build.build(codegen, coords, root / "out")
+    fmi2, fmi3 = fmu_build.build(codegen, coords, table, root / "out")
     guid = re.search(
         r'guid="([^"]+)"', zipfile.ZipFile(fmi2).read("modelDescription.xml").decode()
     ).group(1)
@@ -63,12 +74,13 @@ def built(tmp_path_factory):
         "root": root,
         "coords": coords,
         "codegen": codegen,
+        "table": table,
     }
 
 
 def test_rebuild_gives_identical_bytes(built, tmp_path):
     """Same inputs, same FMUs: binaries carry no temp path, timestamp or random image base."""
-    again = fmu_build.build(built["codegen"], built["coords"], tmp_path)
+    again = fmu_build.build(built["codegen"], built["coords"], built["table"], tmp_path)
     for version, path in zip(("fmi2", "fmi3"), again, strict=True):
         assert path.read_bytes() == built[version].read_bytes(), version
 
@@ -131,13 +143,47 @@ def test_optimized_frame_output(built, table):
     assert abs(got["theta"]) > 0.5  # and the world rotation
 
 
+@pytest.mark.parametrize("version", ["fmi2", "fmi3"])
+@pytest.mark.parametrize("kind", ["CoSimulation", "ModelExchange"])
+def test_coupled_regime_matches_python(built, version, kind):
+    """Regime 3 (coupled, tabulated) against the Python interpolant of the same table, with
+    its optimized frame; the table's own accuracy against the solver is in its report."""
+    coupled = fmu_build.TABLE_CASES[3][1]
+    params = {**coupled, "joint_gap": 0.1}
+    got = checks.simulate_purcell(built[version], 3, 1.0, kind=kind)
+    ref = checks.python_purcell(3, 1.0, table=built["table"], **params)
+    np.testing.assert_allclose([got["x"], got["y"], got["theta"]], ref, atol=1e-7)
+    coords = formats.load_coordinates(built["coords"][3], "high_re", coupled)
+    h = coords.frame(1.0, 1.0)[0]
+    expected = se2.compose(np.array([got["x"], got["y"], got["theta"]]), h)
+    np.testing.assert_allclose([got["x_opt"], got["y_opt"], got["theta_opt"]], expected, atol=1e-6)
+    # coupling changes the motion: the paper's closed form (regime 2) swims differently
+    closed = checks.simulate_purcell(built[version], 2, 1.0, kind=kind)
+    assert abs(closed["x"] - got["x"]) > 1e-3
+
+
+def test_coupled_regime_refuses_and_warns(built, capfd):
+    """Amplitudes beyond the table are refused naming the parameter and the limit; another
+    design (aspect ratio, gap) gives NaN motion with a warning, never a stale connection."""
+    w = load_table(built["table"], fmu_build.TABLE_CASES[3][1]).half_width
+    with pytest.raises(Exception):  # noqa: B017 - fmpy raises its own error types
+        checks.simulate_purcell(built["fmi2"], 3, w + 0.05)
+    assert f"gait_amplitude = {w + 0.05:g}" in capfd.readouterr().out
+    other = checks.simulate_purcell(built["fmi2"], 3, 1.0, joint_gap=0.2)
+    assert np.isnan([other[k] for k in ("x", "y", "theta", "x_opt")]).all()
+    out = capfd.readouterr().out
+    assert "tabulated for aspect_ratio = 10 and joint_gap = 0.1, not 10 and 0.2" in out
+
+
 def test_tables_for_another_swimmer(built, tmp_path, capfd):
     """A pipeline run with drag_ratio = 3 and length 2 builds an FMU whose defaults match its
     tables; for another drag ratio the optimized frame is NaN with a warning, never stale."""
     params = {"drag_ratio": 3, "length": 2}
     low = tmp_path / "low_r3.npz"
     analysis.run_optimize("low_re", params, Grid(31), low)
-    fmi2, _ = fmu_build.build(built["codegen"], [low, *built["coords"][1:]], tmp_path / "out")
+    fmi2, _ = fmu_build.build(
+        built["codegen"], [low, *built["coords"][1:]], built["table"], tmp_path / "out"
+    )
     md = zipfile.ZipFile(fmi2).read("modelDescription.xml").decode()
     assert re.search(r'name="drag_ratio"[^>]*>\s*<Real [^>]*start="3.0"/>', md)
     got = checks.simulate_purcell(fmi2, 1, 1.0, length=2.0)
@@ -154,9 +200,12 @@ def test_tables_for_another_swimmer(built, tmp_path, capfd):
 
 
 def test_build_refuses_tables_in_the_wrong_order(built, tmp_path):
-    wrong = [built["coords"][1], built["coords"][0], built["coords"][2]]
+    wrong = [built["coords"][1], built["coords"][0], *built["coords"][2:]]
     with pytest.raises(ValueError, match="the FMU needs low_re"):
-        fmu_build.build(built["codegen"], wrong, tmp_path)
+        fmu_build.build(built["codegen"], wrong, built["table"], tmp_path)
+    swapped = [*built["coords"][:2], built["coords"][3], built["coords"][2]]
+    with pytest.raises(ValueError, match="hydrodynamics"):
+        fmu_build.build(built["codegen"], swapped, built["table"], tmp_path)
 
 
 def test_purcell_in_libcosimpy_matches_python(built):
@@ -297,7 +346,7 @@ def test_misuse_is_rejected_with_named_messages(built, tmp_path):
         "length = -1: must be > 0",
         "aspect_ratio = 1: must be > 1",
         "length = nan: must be finite",
-        "regime = 3: must be 1 (low Re) or 2 (high Re)",
+        "regime = 4: must be 1 (low Re), 2 (high Re) or 3 (high Re, coupled)",
         "alpha1_dot = nan is not finite",
         "Illegal call sequence",
         "Expected GUID",
@@ -671,7 +720,7 @@ def test_deserialized_states_are_validated(built, version, capfd):
     set_state = s.setFMUState if version == "fmi3" else s.setFMUstate
     set_state(restore(good))  # the genuine snapshot is accepted
     forged = {
-        "regime": (99, "regime = 99: must be 1 (low Re) or 2 (high Re)"),
+        "regime": (99, "regime = 99: must be 1 (low Re), 2 (high Re) or 3 (high Re, coupled)"),
         "gait": (7, "gait = 7: must be 0 (external), 1 (Purcell) or 2 (ellipse)"),
         "length": (-1.0, "length = -1: must be > 0"),
         "tolerance": (-1.0, "tolerance = -1: must be in [1e-13, 0.01)"),
@@ -904,7 +953,7 @@ def test_ci_cannot_quietly_skip(built, tmp_path, monkeypatch):
     monkeypatch.setattr(shutil, "which", lambda t: None if t == fmu_build.MINGW else real_which(t))
     monkeypatch.setenv("CI", "true")
     with pytest.raises(RuntimeError, match="CI requires them"):
-        fmu_build.build(built["codegen"], built["coords"], tmp_path)
+        fmu_build.build(built["codegen"], built["coords"], built["table"], tmp_path)
     monkeypatch.setattr(shutil, "which", lambda t: None)
     with pytest.raises(pytest.fail.Exception, match="not installed; .ci/run must install it"):
         require("wine")

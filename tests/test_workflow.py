@@ -23,6 +23,7 @@ SOURCES = [
     "workflow",
     "derivation",
     "files",
+    "hydrodynamics",
     "model",
     "figures",
     "fmu",

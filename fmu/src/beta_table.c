@@ -1,6 +1,7 @@
 /* Bicubic Hermite interpolation of the optimized-frame tables beta(alpha) = (bx, by, btheta).
  * Node values and derivatives (f, f_a1, f_a2, f_a1a2) come from the model stage's bicubic
- * spline, written by swimgeom.fmu.tables into beta_tables.h (total swimmer length 1). */
+ * spline, written by swimgeom.fmu.tables into beta_tables.h (total swimmer length 1), each table
+ * on its own square grid. */
 #include <math.h>
 
 #define SWIMGEOM_BETA_DATA
@@ -17,11 +18,12 @@ static void hermite(double u, double h, double w[4])
 
 int beta_table_eval(int table, double a1, double a2, double beta[3])
 {
-    const double lo = BETA_LO, h = BETA_STEP;
     const int n = BETA_N;
-    double u, v, wu[4], wv[4];
+    double lo, h, u, v, wu[4], wv[4];
     int i, j, c;
     if (table < 0 || table >= BETA_TABLES || !isfinite(a1) || !isfinite(a2)) return -1;
+    lo = BETA_LO[table];
+    h = BETA_STEP[table];
     u = (a1 - lo) / h;
     v = (a2 - lo) / h;
     if (u < -1e-9 || v < -1e-9 || u > n - 1 + 1e-9 || v > n - 1 + 1e-9) return -1;

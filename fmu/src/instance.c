@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "config.h"
+#include "coupled_table.h"
 
 #define MAGIC 0x5357494du
 
@@ -110,6 +111,17 @@ int instance_exit_initialization(Instance *c)
     int warned;
     if (swimmer_validate(&c->data, model_logger, c) != 0) return instance_fail(c);
     if (swimmer_check_gait_work(&c->data, c->data.time, 0.0, model_logger, c) != 0) return instance_fail(c);
+    if (!swimmer_coupled_design_matches(&c->data)) {
+        instance_message(c, STATUS_WARNING,
+                         "x, y, theta, xi_* and the optimized frame are NaN: this FMU's coupled connection "
+                         "(regime 3) is tabulated for aspect_ratio = %g and joint_gap = %g, not %g and %g; "
+                         "rebuild the FMU with the pipeline for that design",
+                         COUPLED_ASPECT_RATIO, COUPLED_JOINT_GAP, c->data.aspect_ratio, c->data.joint_gap);
+        swimmer_initialize(&c->data, c->data.time);
+        c->data.state[2] = c->data.state[3] = c->data.state[4] = NAN;
+        c->state = c->model_exchange ? EventMode : StepComplete;
+        return 1;
+    }
     warned = !swimmer_frame_table_matches(&c->data, &name, &value, &table);
     if (warned)
         instance_message(c, STATUS_WARNING,

@@ -1,6 +1,7 @@
 /* The three-link swimmer model behind the FMU (see swimmer.h). Physics comes from the C code
- * SymPy generated (swimgeom_low_re.c, swimgeom_high_re.c) and the optimized-frame tables the
- * model stage wrote (beta_tables.h); this file adds gaits and the SE(2) integrator. */
+ * SymPy generated (swimgeom_low_re.c, swimgeom_high_re.c), the coupled connection the model
+ * stage tabulated (coupled_table.h) and its optimized-frame tables (beta_tables.h); this file
+ * adds gaits and the SE(2) integrator. */
 #include "swimmer.h"
 
 #include <math.h>
@@ -9,6 +10,7 @@
 
 #include "beta_tables.h"
 #include "config.h"
+#include "coupled_table.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -40,7 +42,8 @@ int swimmer_validate(const SwimmerData *d, swimmer_logger log, void *env)
     size_t i;
     for (i = 0; i < sizeof all / sizeof all[0]; ++i)
         if (!isfinite(all[i].value)) return bad(log, env, all[i].name, all[i].value, "must be finite");
-    if (d->regime != 1 && d->regime != 2) return bad(log, env, "regime", d->regime, "must be 1 (low Re) or 2 (high Re)");
+    if (d->regime < 1 || d->regime > 3)
+        return bad(log, env, "regime", d->regime, "must be 1 (low Re), 2 (high Re) or 3 (high Re, coupled)");
     if (d->added_mass != 1 && d->added_mass != 2) return bad(log, env, "added_mass", d->added_mass, "must be 1 (paper) or 2 (potential flow)");
     if (d->gait < 0 || d->gait > 2) return bad(log, env, "gait", d->gait, "must be 0 (external), 1 (Purcell) or 2 (ellipse)");
     if (!(d->gait_period > 0)) return bad(log, env, "gait_period", d->gait_period, "must be > 0");
@@ -62,8 +65,27 @@ int swimmer_validate(const SwimmerData *d, swimmer_logger log, void *env)
         }
         SWIMGEOM_PARAMETER_SPANS(X)
 #undef X
+        if (d->regime == 3) { /* the coupled connection is tabulated on a square of shapes */
+            const double w = COUPLED_HALF_WIDTH;
+            const struct { const char *name; double value; int used; } reach[] = {
+                {"gait_amplitude", d->gait_amplitude, d->gait == 1},
+                {"ellipse_amplitude1", d->ellipse_amplitude1, d->gait == 2},
+                {"ellipse_amplitude2", d->ellipse_amplitude2, d->gait == 2},
+                {"alpha1_start", d->alpha1_start, d->gait == 0},
+                {"alpha2_start", d->alpha2_start, d->gait == 0},
+            };
+            snprintf(why, sizeof why, "regime 3 needs |value| <= %.6g rad (the coupled table)", w);
+            for (i = 0; i < sizeof reach / sizeof reach[0]; ++i)
+                if (reach[i].used && !(fabs(reach[i].value) <= w)) return bad(log, env, reach[i].name, reach[i].value, why);
+        }
     }
     return 0;
+}
+
+int swimmer_coupled_design_matches(const SwimmerData *d)
+{
+    return d->regime != 3 || (fabs(d->aspect_ratio - COUPLED_ASPECT_RATIO) <= 1e-12 * COUPLED_ASPECT_RATIO &&
+                              fabs(d->joint_gap - COUPLED_JOINT_GAP) <= 1e-12 * COUPLED_JOINT_GAP);
 }
 
 /* Pieces (quarter periods of the Purcell square, or periods of the ellipse) of a built-in gait
@@ -127,6 +149,7 @@ static void shape_at(const SwimmerData *d, double t, const double y[5], double r
  * length; the fluid density cancels (the links are at the fluid density). */
 void swimmer_prepare(SwimmerData *d)
 {
+    if (d->regime == 3) return; /* tabulated: nothing to prepare */
     if (d->regime == 1) {
         const swimgeom_low_re_params p = {.L = 1.0, .k = 1.0, .r = d->drag_ratio};
         swimgeom_low_re_prepare(&p, &d->coefficients.low);
@@ -167,10 +190,14 @@ static int connection(const SwimmerData *d, const double r[2], double A[6], Trig
     const double L = d->length / 6.0;
     double s1, c1, s2, c2;
     int status, i;
-    trig(cache, 0, r[0], &s1, &c1);
-    trig(cache, 1, r[1], &s2, &c2);
-    status = d->regime == 1 ? swimgeom_low_re_connection_trig(&d->coefficients.low, s1, c1, s2, c2, A)
-                            : swimgeom_high_re_connection_trig(&d->coefficients.high, s1, c1, s2, c2, A);
+    if (d->regime == 3) {
+        status = swimmer_coupled_design_matches(d) ? coupled_table_eval(r[0], r[1], A) : -1;
+    } else {
+        trig(cache, 0, r[0], &s1, &c1);
+        trig(cache, 1, r[1], &s2, &c2);
+        status = d->regime == 1 ? swimgeom_low_re_connection_trig(&d->coefficients.low, s1, c1, s2, c2, A)
+                                : swimgeom_high_re_connection_trig(&d->coefficients.high, s1, c1, s2, c2, A);
+    }
     for (i = 0; i < 4; ++i) A[i] *= L;
     return status;
 }
@@ -339,6 +366,29 @@ int swimmer_step(SwimmerData *d, double h, swimmer_logger log, void *env)
     }
     if (swimmer_check_gait_work(d, t, h, log, env) != 0) return -1;
     memcpy(y, d->state, sizeof y);
+    if (!swimmer_coupled_design_matches(d)) { /* no connection for this design: pose NaN (warned) */
+        if (d->gait == 0) {
+            y[0] += d->alpha1_dot * h;
+            y[1] += d->alpha2_dot * h;
+        }
+        set_gait_shape(d, t_end, y);
+        y[2] = y[3] = y[4] = NAN;
+        memcpy(d->state, y, sizeof y);
+        d->time = t_end;
+        return 0;
+    }
+    if (d->regime == 3 && d->gait == 0) { /* the shape moves linearly: both ends in the square */
+        const double e1 = y[0] + d->alpha1_dot * h, e2 = y[1] + d->alpha2_dot * h;
+        if (!(fabs(e1) <= COUPLED_HALF_WIDTH && fabs(e2) <= COUPLED_HALF_WIDTH)) {
+            char msg[200];
+            snprintf(msg, sizeof msg,
+                     "The shape would leave the coupled connection's table |alpha| <= %.6g rad (reaching "
+                     "(%g, %g) at t = %g); the step was rejected",
+                     COUPLED_HALF_WIDTH, e1, e2, t_end);
+            if (log) log(env, 1, msg);
+            return -1;
+        }
+    }
     while (t < t_end) {
         double piece = t_end;
         if (d->gait == 1) { /* split at the square's corners */
@@ -372,7 +422,11 @@ int swimmer_derivatives(const SwimmerData *d, double dx[SWIMMER_STATES])
     double r[2], rdot[2], xi[3];
     const double c = cos(d->state[4]), s = sin(d->state[4]);
     shape_at(d, d->time, d->state, r, rdot);
-    if (xi_of(d, r, rdot, xi, NULL) != 0) return -1;
+    if (!swimmer_coupled_design_matches(d)) { /* no connection for this design (warned) */
+        xi[0] = xi[1] = xi[2] = NAN;
+    } else if (xi_of(d, r, rdot, xi, NULL) != 0) {
+        return -1;
+    }
     dx[0] = rdot[0];
     dx[1] = rdot[1];
     dx[2] = c * xi[0] - s * xi[1];
@@ -397,9 +451,14 @@ int swimmer_event(SwimmerData *d, int *next_defined, double *next, swimmer_logge
 
 int swimmer_frame_table_matches(const SwimmerData *d, const char **name, double *value, double *table_value)
 {
-    const double here = d->regime == 1 ? d->drag_ratio : d->aspect_ratio;
-    const double table = d->regime == 1 ? BETA_DRAG_RATIO : BETA_ASPECT_RATIO;
+    double here = d->regime == 1 ? d->drag_ratio : d->aspect_ratio;
+    double table = d->regime == 1 ? BETA_DRAG_RATIO : d->regime == 2 ? BETA_ASPECT_RATIO : COUPLED_ASPECT_RATIO;
     if (name) *name = d->regime == 1 ? "drag_ratio" : "aspect_ratio";
+    if (d->regime == 3 && fabs(here - table) <= 1e-12 * table) { /* the gap is the other design value */
+        here = d->joint_gap;
+        table = COUPLED_JOINT_GAP;
+        if (name) *name = "joint_gap";
+    }
     if (value) *value = here;
     if (table_value) *table_value = table;
     return fabs(here - table) <= 1e-12 * table;
@@ -408,8 +467,8 @@ int swimmer_frame_table_matches(const SwimmerData *d, const char **name, double 
 int swimmer_outputs(const SwimmerData *d, double xi[3], double opt[3])
 {
     double beta[3];
-    const int table = d->regime == 1 ? 0 : (d->added_mass == 1 ? 1 : 2);
-    int i, ok = xi_at(d, d->time, d->state, xi, NULL);
+    const int table = d->regime == 1 ? 0 : d->regime == 3 ? 3 : (d->added_mass == 1 ? 1 : 2);
+    int i, ok = swimmer_coupled_design_matches(d) ? xi_at(d, d->time, d->state, xi, NULL) : -1;
     if (ok != 0) xi[0] = xi[1] = xi[2] = NAN;
     if (!swimmer_frame_table_matches(d, NULL, NULL, NULL) ||
         beta_table_eval(table, d->state[0], d->state[1], beta) != 0) {

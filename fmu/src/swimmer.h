@@ -15,7 +15,7 @@ typedef struct {
     /* integer parameters */
     int regime, added_mass, gait;
     /* real parameters, inputs (names as in modelDescription.xml) */
-    double length, drag_ratio, aspect_ratio, fluid_density;
+    double length, drag_ratio, aspect_ratio, fluid_density, joint_gap;
     double alpha1_start, alpha2_start, x_start, y_start, theta_start;
     double gait_amplitude, gait_period, ellipse_amplitude1, ellipse_amplitude2, ellipse_phase;
     double tolerance;
@@ -35,6 +35,10 @@ typedef struct {
 /* The most gait pieces (Purcell corners or ellipse cycles) one step may span. (The tolerance
  * range and parameter bounds come from the Python model's table, in config.h.) */
 #define SWIMMER_MAX_GAIT_PIECES 100000
+
+/* Regime 3 (coupled high Re) holds for one design, the tabulated one: 1 if aspect_ratio and
+ * joint_gap are its values (always 1 in the other regimes); else the pose is NaN. */
+int swimmer_coupled_design_matches(const SwimmerData *d);
 
 /* Set parameter and input defaults (from the variable table). */
 void swimmer_defaults(SwimmerData *d);

@@ -195,8 +195,8 @@ static int misuse(const char *guid)
     F.Reset(c);
     {
         const fmi2ValueReference rvr[1] = {VR_REGIME};
-        const fmi2Integer three[1] = {3};
-        F.SetInteger(c, rvr, 1, three);
+        const fmi2Integer four[1] = {4}; /* regimes are 1, 2, 3 */
+        F.SetInteger(c, rvr, 1, four);
     }
     F.EnterInitializationMode(c);
     bad += expect(F.ExitInitializationMode(c) == fmi2Error, "unknown regime");
