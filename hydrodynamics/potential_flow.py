@@ -221,7 +221,7 @@ def clearance(ellipse: Ellipse, pose_i: np.ndarray, pose_j: np.ndarray) -> np.nd
     d2 = ni[:, :, None] + nj[:, None, :] - 2 * np.matmul(xi, np.swapaxes(xj, 1, 2))
     best = d2.reshape(len(pi_), -1).argmin(-1)
     t, s = t0[best // 64], t0[best % 64]
-    for _ in range(12):
+    for _ in range(20):
         x1, d1, s1 = (v[:, 0] for v in curve(pi_, t[:, None]))
         x2, d2_, s2 = (v[:, 0] for v in curve(pj, s[:, None]))
         r = x1 - x2
@@ -234,6 +234,8 @@ def clearance(ellipse: Ellipse, pose_i: np.ndarray, pose_j: np.ndarray) -> np.nd
         step_t = np.where(ok, (h22 * g[:, 0] - h12 * g[:, 1]) / np.where(ok, det, 1), 0)
         step_s = np.where(ok, (h11 * g[:, 1] - h12 * g[:, 0]) / np.where(ok, det, 1), 0)
         t, s = t - np.clip(step_t, -0.1, 0.1), s - np.clip(step_s, -0.1, 0.1)
+        if max(np.abs(step_t).max(), np.abs(step_s).max()) < 1e-13:
+            break
     x1 = curve(pi_, t[:, None])[0][:, 0]
     x2 = curve(pj, s[:, None])[0][:, 0]
     sampled = np.sqrt(np.maximum(d2.reshape(len(pi_), -1)[np.arange(len(pi_)), best], 0))

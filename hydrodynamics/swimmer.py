@@ -9,9 +9,10 @@ each alone, blockdiag(ρπb², ρπa², ρπ(a² − b²)²/8).
 Evaluation is nondimensional (half-length L = 1, density 1) and scaled back as in
 :mod:`swimgeom.derivation.numeric` (A's x, y rows in units of L). Resolution, unless
 ``resolution`` is given: the ladder :data:`LADDER` of nodes per ellipse is climbed until two
-levels agree on A and ∂A to :data:`ACCURACY`, once per geometry at the grid domain's hardest
-shapes (:attr:`CoupledSwimmer.default_resolution`, used for every shape at least that far
-apart) and per shape for closer ones; the change is the stated accuracy.
+levels agree on A and ∂A to :data:`ACCURACY`, once per geometry at probe shapes across the
+grid domain (:attr:`CoupledSwimmer.calibration`: a shape takes the level of the easiest probe
+whose links are at least as close) and per shape for closer ones; the change is the stated
+accuracy.
 """
 
 from dataclasses import dataclass
@@ -98,10 +99,9 @@ class CoupledSwimmer:
         a1, a2 = _as_shapes(alpha1, alpha2)
         poses = self._chain.link_poses(a1, a2) / np.array([self._length, self._length, 1])
         e = Ellipse(self._a, self._b, 8)
-        p = [poses[..., i, :] for i in range(3)]
-        return np.minimum.reduce(
-            [clearance(e, p[0], p[1]), clearance(e, p[1], p[2]), clearance(e, p[0], p[2])]
-        )
+        first = np.stack([poses[..., i, :] for i in (0, 1, 0)])  # the pairs 12, 23, 13 at once
+        second = np.stack([poses[..., j, :] for j in (1, 2, 2)])
+        return clearance(e, first, second).min(axis=0)
 
     def check_shapes(self, alpha1, alpha2) -> np.ndarray:
         """Clearances at shapes (units of L); raise :class:`UnresolvedShape` naming the first
@@ -179,29 +179,46 @@ class CoupledSwimmer:
         )
 
     @cached_property
-    def default_resolution(self) -> tuple[int, float]:
-        """(nodes per ellipse, accuracy) for every shape of the grid domain: the coarsest
-        ladder level whose A and ∂A differ from the next level's by < ACCURACY at the grid
-        square's corners and edge midpoints, where the links come closest."""
+    def calibration(self) -> tuple[tuple[float, int, float], ...]:
+        """(clearance in L, nodes per ellipse, accuracy) at probe shapes across the grid
+        domain, easiest first: the coarsest ladder level whose A and ∂A differ from the next
+        level's by < ACCURACY. Probes bend one joint, both alike (C shape) or opposite (S
+        shape), up to the domain's corners; nodes never decrease as the clearance shrinks."""
         w = self.domain.grid
-        probes = [(s1 * w, s2 * w) for s1 in (-1, 0, 1) for s2 in (-1, 0, 1) if s1 or s2]
-        level, worst = 0, 0.0
-        for a1, a2 in probes:
-            poses, J, dJ = self.poses_and_rates(a1, a2)
+        probes = [(0.0, 0.0)] + [
+            (f * w, g * f * w) for f in (0.4, 0.7, 0.85, 1.0) for g in (0.0, 1.0, -1.0)
+        ]
+        gaps = self.clearances(*np.array(probes).T)
+        out, level = [], 0
+        for k in np.argsort(-gaps):  # easiest first: climbs start where the last one ended
+            poses, J, dJ = self.poses_and_rates(*probes[k])
             _, nodes, change = self._adaptive(poses, J, dJ, level)
-            if LADDER.index(nodes) > level:
-                level, worst = LADDER.index(nodes), change
-            elif LADDER.index(nodes) == level:
-                worst = max(worst, change)
-        return LADDER[level], worst
+            level = max(level, LADDER.index(nodes))
+            out.append((float(gaps[k]), LADDER[level], change))
+        return tuple(out)
+
+    @property
+    def default_resolution(self) -> tuple[int, float]:
+        """(nodes per ellipse, accuracy) that serve every shape of the grid domain."""
+        return self.calibration[-1][1], max(c for _, _, c in self.calibration)
+
+    def _resolution_for(self, gap: float) -> tuple[int, float] | None:
+        """The calibrated level for a shape of clearance ``gap``: that of the easiest probe at
+        least as close (None below the closest probe: climb the ladder instead)."""
+        harder = [(g, n, c) for g, n, c in self.calibration if g <= gap * (1 + 1e-9)]
+        if not harder:
+            return None
+        nearest = max(g for g, _, _ in harder)  # probes at that clearance: the finest of them
+        ties = [(n, c) for g, n, c in harder if g >= nearest * (1 - 1e-6)]
+        return max(n for n, _ in ties), max(c for _, c in ties)
 
     def solve(self, alpha1, alpha2) -> tuple[Geometry, np.ndarray, np.ndarray, np.ndarray]:
         """Geometry and Ω (..., 5, 5) at shapes (...,) and, per shape, the nodes per ellipse
         used and the accuracy of A and ∂A (change to the next resolution; NaN with a fixed
         ``resolution``, 0 for decoupled).
 
-        Shapes with at least the grid domain's clearance use :attr:`default_resolution`;
-        closer ones climb the ladder from there."""
+        Shapes as far apart as a calibration probe use that probe's resolution
+        (:attr:`calibration`); closer ones climb the ladder from the finest."""
         a1, a2 = _as_shapes(alpha1, alpha2)
         flat1, flat2 = a1.ravel(), a2.ravel()
         gaps = self.check_shapes(flat1, flat2)
@@ -215,8 +232,8 @@ class CoupledSwimmer:
             elif self.resolution is not None:
                 parts.append(self._solve_one(poses[k], J[k], dJ[k], self.resolution))
                 nodes[k], accuracy[k] = self.resolution, np.nan
-            elif gaps[k] >= self.domain.clearance_grid * (1 - 1e-9):
-                nodes[k], accuracy[k] = self.default_resolution
+            elif (calibrated := self._resolution_for(float(gaps[k]))) is not None:
+                nodes[k], accuracy[k] = calibrated
                 parts.append(self._solve_one(poses[k], J[k], dJ[k], int(nodes[k])))
             else:
                 level = LADDER.index(self.default_resolution[0])

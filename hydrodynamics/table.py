@@ -96,7 +96,9 @@ def build(params: dict[str, Any], points: int, workers: int | None = None) -> di
         f"{domain.clearance_grid:.3g} L); {default[0]} nodes per ellipse (A, ∂A to "
         f"{default[1]:.1e}) [{time.perf_counter() - t0:.2f} s]"
     )
-    measured = {"domain": domain, "default_resolution": default}
+    measured = {"domain": domain}
+    if swimmer.hydrodynamics == "coupled":
+        measured["calibration"] = swimmer.calibration
     axis = chebyshev_nodes(int(points), domain.grid)
     a1, a2 = (m.ravel() for m in np.meshgrid(axis, axis, indexing="xy"))
     rng = np.random.default_rng(20261215)
@@ -148,7 +150,8 @@ def build(params: dict[str, Any], points: int, workers: int | None = None) -> di
         "valid_half_width": float(domain.valid),
         "clearance_grid": float(domain.clearance_grid) * swimmer.values["L"],
         "clearance_valid": float(domain.clearance_valid) * swimmer.values["L"],
-        "nodes_per_ellipse": int(default[0]),
+        "nodes_per_ellipse": int(default[0]),  # the most any grid shape needs
+        "nodes_per_ellipse_range": [int(nodes[:count].min()), int(nodes[:count].max())],
         "solver_accuracy": float(np.nanmax(acc)) if np.any(np.isfinite(acc)) else None,
         "interpolation_error": errors,
         "check_shapes": CHECK_SHAPES,

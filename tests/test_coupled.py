@@ -128,15 +128,20 @@ def test_reflection_symmetries(coupled):
 
 
 def test_automatic_resolution_meets_its_accuracy():
-    """The default resolution's A and ∂A agree with a much finer solve to 1e-8 (the issue's
-    target) at the grid domain's hardest shape, its corner."""
+    """The automatic resolution's A and ∂A agree with a much finer solve to 1e-8 (the issue's
+    target) at the grid domain's corners (its hardest shapes) and at random shapes, which
+    take coarser resolutions from the calibration; closer shapes climb the ladder."""
     s = swimmer(hydrodynamics="coupled")
     w = s.domain.grid
-    geo, _, nodes, accuracy = s.solve(w, w)
-    fine = swimmer(hydrodynamics="coupled", resolution=2 * int(nodes)).geometry(w, w)
-    assert accuracy < 1e-8
-    assert np.abs(geo.A - fine.A).max() < 1e-8
-    assert np.abs(geo.dA - fine.dA).max() < 1e-8
+    rng = np.random.default_rng(5)
+    shapes = np.vstack([[[w, w], [w, -w], [-w, 0.3]], rng.uniform(-w, w, (4, 2))])
+    shapes = np.vstack([shapes, [[s.domain.valid - 0.01, 0.0]]])  # outside the grid
+    geo, _, nodes, accuracy = s.solve(*shapes.T)
+    fine = swimmer(hydrodynamics="coupled", resolution=384).geometry(*shapes.T)
+    assert np.all(accuracy < 1e-8)
+    assert len(set(nodes.tolist())) > 1  # not one resolution for all
+    np.testing.assert_array_less(np.abs(geo.A - fine.A).max(axis=(-1, -2)), 1e-8)
+    np.testing.assert_array_less(np.abs(geo.dA - fine.dA).max(axis=(-1, -2, -3)), 1e-8)
 
 
 def test_domain_and_refusals():

@@ -20,3 +20,15 @@ def test_relative_and_lazy_imports_are_followed():
     files = closure("swimgeom.derivation.cli")
     assert "derivation/codegen.py" in files  # imported inside a function
     assert "derivation/trigpoly.py" in files  # reached through relative imports
+
+
+def test_every_subpackage_is_followed():
+    """The import closure knows every swimgeom subpackage pyproject.toml installs (a package
+    left out makes edits to it invisible to the workflow, as hydrodynamics/ once was)."""
+    import tomllib
+
+    from swimgeom.workflow.sources import PACKAGES, ROOT
+
+    setup = tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["setuptools"]
+    assert set(PACKAGES) == {name.split(".", 1)[1] for name in setup["package-dir"]}
+    assert "hydrodynamics/swimmer.py" in closure("swimgeom.model.cli")  # tables load through it

@@ -6,7 +6,8 @@ import ast
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-PACKAGES = ("cli", "derivation", "files", "figures", "fmu", "model", "workflow")  # swimgeom.*
+#: the swimgeom.* subpackages, as pyproject.toml's package-dir maps them (tested)
+PACKAGES = ("cli", "derivation", "files", "figures", "fmu", "hydrodynamics", "model", "workflow")
 
 
 def _file(module: str) -> Path | None:
