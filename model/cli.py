@@ -149,12 +149,19 @@ def shapes_cmd(args) -> int:
 def strokes_cmd(args) -> int:
     check_tolerance(args.tolerance, "--tolerance")
     params, coords = _params_and_coordinates(args, args.out)
+    limit = args.joint_limit
+    if args.within_grid and limit > coords.grid.half_width:
+        limit = coords.grid.half_width
+        print(
+            f"[swimgeom] --joint-limit {args.joint_limit:g} lies beyond the grid: the "
+            f"maximum-displacement stroke keeps |alpha_i| <= {limit:.6g} rad instead"
+        )
     analysis.run_optimal_strokes(
         args.regime,
         params,
         coords,
         args.order,
-        args.joint_limit,
+        limit,
         args.tolerance,
         Path(args.out),
         args.table,
@@ -214,6 +221,11 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     o.add_argument("--order", type=int, default=4, help="Fourier order (default 4)")
     o.add_argument(
         "--joint-limit", type=float, default=1.5, help="|α_i| bound for max displacement"
+    )
+    o.add_argument(
+        "--within-grid",
+        action="store_true",
+        help="a joint limit beyond the grid becomes the grid's half-width instead of an error",
     )
     o.add_argument(
         "--tolerance",

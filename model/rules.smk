@@ -114,7 +114,8 @@ rule optimal_strokes:
         order=config["strokes"]["order"],
         joint_limit=config["strokes"]["joint_limit"],
         tolerance=config["strokes"]["tolerance"],
+        within=lambda w: "--within-grid" if w.case in COUPLED else "",
     shell:
         "swimgeom strokes {params.regime} {params.flags} --coordinates {input.coordinates}"
-        " --order {params.order} --joint-limit {params.joint_limit}"
+        " --order {params.order} --joint-limit {params.joint_limit} {params.within}"
         " --tolerance {params.tolerance} --out {output} > {log} 2>&1"

@@ -198,3 +198,60 @@ def test_tabulated_connection(tmp_path):
     line = strokes.ellipse(center=(0.2, -0.1), semi_axes=(0.8, 0.0), tilt=0.6)
     out = gait.integrate(gait.original_frame(tab), line, tol=1e-12)
     np.testing.assert_allclose(out.displacement, 0, atol=1e-12)
+
+
+def test_command_line_steps_on_a_table(tmp_path, capsys):
+    """The CLI: inspect solves one shape, table → optimize → sweep and strokes run on the
+    table's domain, and misuse is refused with one line naming what is wrong."""
+    from swimgeom.cli import main
+
+    gap = ["--param", "hydrodynamics=coupled", "--param", "joint_gap=0.3"]
+    assert main(["inspect", "high_re", *gap, "--at", "0.5", "-0.2"]) == 0
+    record = json.loads(capsys.readouterr().out)
+    direct = swimmer(hydrodynamics="coupled", joint_gap=0.3).connection(0.5, -0.2)
+    np.testing.assert_allclose(record["A"], direct, atol=1e-15)
+    assert record["accuracy"] < 1e-8 and record["nodes_per_ellipse"] >= 32
+    assert main(["inspect", "high_re", *gap, "--at", "0.5", "-0.2", "--format", "latex"]) == 2
+    assert "no closed form" in capsys.readouterr().err
+    table, coords = tmp_path / "table.npz", tmp_path / "coords.npz"
+    assert (
+        main(["table", "high_re", *gap, "--points", "9", "--workers", "1", "--out", str(table)])
+        == 0
+    )
+    assert main(["optimize", "high_re", *gap, "--points", "9", "--out", str(coords)]) == 2
+    assert "has no closed form: give --table" in capsys.readouterr().err
+    wide = ["--half-width", "3.0", "--out", str(coords)]
+    assert main(["optimize", "high_re", *gap, "--table", str(table), "--points", "9", *wide]) == 2
+    assert "exceeds the connection table's domain" in capsys.readouterr().err
+    assert main(["optimize", "high_re", "--table", str(table), "--out", str(coords)]) == 2
+    assert "--table applies to hydrodynamics=coupled" in capsys.readouterr().err
+    run = ["--table", str(table), "--coordinates", str(coords)]
+    assert (
+        main(
+            [
+                "optimize",
+                "high_re",
+                *gap,
+                "--table",
+                str(table),
+                "--points",
+                "9",
+                "--out",
+                str(coords),
+            ]
+        )
+        == 0
+    )
+    w = load_half_width(coords)
+    sweep = ["sweep", "high_re", *gap, *run, "--amplitudes", "0.5,1.0,2.5", "--tolerance", "1e-8"]
+    out = ["--out", str(tmp_path / "s.csv"), "--summary", str(tmp_path / "s.json")]
+    assert main([*sweep, *out]) == 2  # 2.5 rad is beyond the grid
+    assert f"[0, {w:g}]" in capsys.readouterr().err
+    assert main([*sweep, *out, "--within-grid"]) == 0
+    summary = json.loads((tmp_path / "s.json").read_text())
+    assert summary["amplitudes_beyond_grid"] == [2.5] and summary["grid_half_width"] == w
+
+
+def load_half_width(path) -> float:
+    with np.load(path) as f:
+        return float(f["alpha"][-1])
