@@ -50,10 +50,33 @@ class Domain:
     clearance_grid: float
 
 
-class CoupledSwimmer:
-    """A(r), M(r) and their exact α-derivatives of the coupled or decoupled high-Re model."""
+class ConnectionFromGeometry:
+    """The rest of the NumericSwimmer interface, for a class with ``geometry`` and a
+    closed-form kinematic chain ``_chain`` (link poses)."""
 
     regime = "high_re"
+
+    def connection(self, alpha1, alpha2) -> np.ndarray:
+        """A(r), shape (..., 3, 2); ξ = −A ṙ."""
+        return self.geometry(alpha1, alpha2).A
+
+    def metric(self, alpha1, alpha2) -> np.ndarray:
+        """M(r), shape (..., 2, 2)."""
+        return self.geometry(alpha1, alpha2).M
+
+    def link_poses(self, alpha1, alpha2) -> np.ndarray:
+        """(x, y, θ) of each link centre in the middle-link frame, shape (..., 3, 3)."""
+        return self._chain.link_poses(alpha1, alpha2)
+
+    def body_velocity(self, alpha1, alpha2, alpha1_dot, alpha2_dot) -> np.ndarray:
+        """ξ = −A(r) ṙ, shape (..., 3)."""
+        a = self.connection(alpha1, alpha2)
+        rdot = np.stack(np.broadcast_arrays(alpha1_dot, alpha2_dot), axis=-1)
+        return -np.einsum("...ij,...j->...i", a, rdot)
+
+
+class CoupledSwimmer(ConnectionFromGeometry):
+    """A(r), M(r) and their exact α-derivatives of the coupled or decoupled high-Re model."""
 
     def __init__(self, **params: Any):
         given = resolve("high_re", **params)
@@ -72,17 +95,10 @@ class CoupledSwimmer:
         self._a, self._b = a, b
         self.gap = float(given["joint_gap"])
         self.resolution = None if given["resolution"] is None else int(given["resolution"])
-        body = self._chain.body_inertia() / (self._density * np.array([1, 1, 1]) * self._scale)
-        self._body = np.kron(np.eye(3), np.diag(body))  # nondimensional, 9×9
-        self._rows = np.array([self._length, self._length, 1.0])[:, None]
-
-    @cached_property
-    def _scale(self) -> np.ndarray:
         L = self._length
-        return np.array([L**2, L**2, L**4])
-
-    def _bodies(self, nodes: int) -> Bodies:
-        return _three_ellipses(self._a, self._b, nodes)
+        body = self._chain.body_inertia() / (self._density * np.array([L**2, L**2, L**4]))
+        self._body = np.kron(np.eye(3), np.diag(body))  # nondimensional, 9×9
+        self._rows = np.array([L, L, 1.0])[:, None]
 
     def poses_and_rates(self, alpha1, alpha2):
         """Nondimensional link poses (..., 3, 3), Jacobians (..., 9, 5) and ∂J (..., 2, 9, 5)."""
@@ -265,20 +281,6 @@ class CoupledSwimmer:
     def omega(self, alpha1, alpha2) -> np.ndarray:
         """Ω = Jᵀ(M_added + M_body)J (..., 5, 5) in (ξ, ṙ) order."""
         return self.solve(alpha1, alpha2)[1]
-
-    def connection(self, alpha1, alpha2) -> np.ndarray:
-        return self.geometry(alpha1, alpha2).A
-
-    def metric(self, alpha1, alpha2) -> np.ndarray:
-        return self.geometry(alpha1, alpha2).M
-
-    def link_poses(self, alpha1, alpha2) -> np.ndarray:
-        return self._chain.link_poses(alpha1, alpha2)
-
-    def body_velocity(self, alpha1, alpha2, alpha1_dot, alpha2_dot) -> np.ndarray:
-        a = self.connection(alpha1, alpha2)
-        rdot = np.stack(np.broadcast_arrays(alpha1_dot, alpha2_dot), axis=-1)
-        return -np.einsum("...ij,...j->...i", a, rdot)
 
 
 @lru_cache(maxsize=32)

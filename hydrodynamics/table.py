@@ -28,7 +28,7 @@ import numpy as np
 from swimgeom.derivation.numeric import Geometry, _as_shapes, numeric_swimmer
 from swimgeom.derivation.parameters import canonical
 
-from .swimmer import CoupledSwimmer
+from .swimmer import ConnectionFromGeometry, CoupledSwimmer
 
 GEOMETRY_SIZES = (("A", (3, 2)), ("dA", (2, 3, 2)), ("M", (2, 2)), ("dM", (2, 2, 2)))
 KEYS = ("alpha", "geometry", "omega", "nodes_per_ellipse", "accuracy", "parameters", "report")
@@ -171,10 +171,8 @@ def build(params: dict[str, Any], points: int, workers: int | None = None) -> di
     }
 
 
-class TabulatedSwimmer:
+class TabulatedSwimmer(ConnectionFromGeometry):
     """The interpolated coupled connection, with the NumericSwimmer interface (see module)."""
-
-    regime = "high_re"
 
     def __init__(self, table: dict[str, Any], params: dict[str, Any]):
         self.params = canonical("high_re", **params)
@@ -214,23 +212,9 @@ class TabulatedSwimmer:
     def geometry(self, alpha1, alpha2) -> Geometry:
         return _unflatten(self._interpolate(self._geometry, alpha1, alpha2))
 
-    def connection(self, alpha1, alpha2) -> np.ndarray:
-        return self.geometry(alpha1, alpha2).A
-
-    def metric(self, alpha1, alpha2) -> np.ndarray:
-        return self.geometry(alpha1, alpha2).M
-
     def omega(self, alpha1, alpha2) -> np.ndarray:
         v = self._interpolate(self._omega, alpha1, alpha2)
         return v.reshape(*v.shape[:-1], 5, 5)
-
-    def link_poses(self, alpha1, alpha2) -> np.ndarray:
-        return self._chain.link_poses(alpha1, alpha2)
-
-    def body_velocity(self, alpha1, alpha2, alpha1_dot, alpha2_dot) -> np.ndarray:
-        a = self.connection(alpha1, alpha2)
-        rdot = np.stack(np.broadcast_arrays(alpha1_dot, alpha2_dot), axis=-1)
-        return -np.einsum("...ij,...j->...i", a, rdot)
 
 
 def load(path: Path, params: dict[str, Any]) -> TabulatedSwimmer:

@@ -68,6 +68,7 @@ rule manifest:
         expand("results/figures/{fig}.{ext}", fig=FIGURES, ext=["png", "pdf"]),
         expand("results/{case}/purcell_sweep.csv", case=SUMMARY_CASES),
         expand("results/{case}/summary.json", case=SUMMARY_CASES),
+        expand("results/{case}/connection_table.npz", case=COUPLED),
         expand(
             "results/codegen/swimgeom_{regime}.{ext}",
             regime=REGIMES,

@@ -127,17 +127,24 @@ def test_reflection_symmetries(coupled):
         np.testing.assert_allclose(swapped, xi * [-1, 1, -1], atol=1e-12)
 
 
-def test_automatic_resolution_meets_its_accuracy():
+@pytest.mark.parametrize(
+    "geometry",
+    [{}, {"aspect_ratio": 30.0, "joint_gap": 0.05}],
+    ids=["default", "slender-narrow-gap"],
+)
+def test_automatic_resolution_meets_its_accuracy(geometry):
     """The automatic resolution's A and ∂A agree with a much finer solve to 1e-8 (the issue's
     target) at the grid domain's corners (its hardest shapes) and at random shapes, which
-    take coarser resolutions from the calibration; closer shapes climb the ladder."""
-    s = swimmer(hydrodynamics="coupled")
+    take coarser resolutions from the calibration; closer shapes climb the ladder. For the
+    default geometry and a slender one with a narrow gap, whose resolution differs."""
+    s = swimmer(hydrodynamics="coupled", **geometry)
     w = s.domain.grid
     rng = np.random.default_rng(5)
     shapes = np.vstack([[[w, w], [w, -w], [-w, 0.3]], rng.uniform(-w, w, (4, 2))])
     shapes = np.vstack([shapes, [[s.domain.valid - 0.01, 0.0]]])  # outside the grid
     geo, _, nodes, accuracy = s.solve(*shapes.T)
-    fine = swimmer(hydrodynamics="coupled", resolution=384).geometry(*shapes.T)
+    fine = swimmer(hydrodynamics="coupled", resolution=2 * int(nodes.max()), **geometry)
+    fine = fine.geometry(*shapes.T)
     assert np.all(accuracy < 1e-8)
     assert len(set(nodes.tolist())) > 1  # not one resolution for all
     np.testing.assert_array_less(np.abs(geo.A - fine.A).max(axis=(-1, -2)), 1e-8)

@@ -143,16 +143,22 @@ def test_optimized_frame_output(built, table):
     assert abs(got["theta"]) > 0.5  # and the world rotation
 
 
+def coupled_purcell(built) -> list[float]:
+    """A Purcell cycle (a = 1) of the coupled swimmer on the Python interpolant of the table
+    the test FMUs were built from."""
+    return checks.python_purcell(3, 1.0, table=built["table"])
+
+
 @pytest.mark.parametrize("version", ["fmi2", "fmi3"])
 @pytest.mark.parametrize("kind", ["CoSimulation", "ModelExchange"])
 def test_coupled_regime_matches_python(built, version, kind):
     """Regime 3 (coupled, tabulated) against the Python interpolant of the same table, with
     its optimized frame; the table's own accuracy against the solver is in its report."""
     coupled = fmu_build.TABLE_CASES[3][1]
-    params = {**coupled, "joint_gap": 0.1}
     got = checks.simulate_purcell(built[version], 3, 1.0, kind=kind)
-    ref = checks.python_purcell(3, 1.0, table=built["table"], **params)
-    np.testing.assert_allclose([got["x"], got["y"], got["theta"]], ref, atol=1e-7)
+    np.testing.assert_allclose(
+        [got["x"], got["y"], got["theta"]], coupled_purcell(built), atol=1e-7
+    )
     coords = formats.load_coordinates(built["coords"][3], "high_re", coupled)
     h = coords.frame(1.0, 1.0)[0]
     expected = se2.compose(np.array([got["x"], got["y"], got["theta"]]), h)
@@ -208,7 +214,8 @@ def test_build_refuses_tables_in_the_wrong_order(built, tmp_path):
         fmu_build.build(built["codegen"], swapped, built["table"], tmp_path)
 
 
-def test_purcell_in_libcosimpy_matches_python(built):
+@pytest.mark.parametrize("regime", [2, 3])
+def test_purcell_in_libcosimpy_matches_python(built, regime):
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimObserver import CosimObserver
     from libcosimpy.CosimSlave import CosimLocalSlave
@@ -220,12 +227,13 @@ def test_purcell_in_libcosimpy_matches_python(built):
     observer = CosimObserver.create_last_value()
     ex.add_observer(observer)
     vr = {v.name.decode(): v.reference for v in ex.slave_variables(slave)}
-    ex.integer_initial_value(slave, vr["regime"], 2)
+    ex.integer_initial_value(slave, vr["regime"], regime)
     ex.integer_initial_value(slave, vr["gait"], 1)
     ex.real_initial_value(slave, vr["gait_amplitude"], 1.0)
     ex.simulate_until(target_time=1_000_000_000)
     got = observer.last_real_values(slave, [vr["x"], vr["y"], vr["theta"]])
-    np.testing.assert_allclose(got, python_displacement("high_re"), atol=1e-8)
+    ref = python_displacement("high_re") if regime == 2 else coupled_purcell(built)
+    np.testing.assert_allclose(got, ref, atol=1e-8)
 
 
 @pytest.mark.parametrize("version", ["fmi2", "fmi3"])
@@ -418,15 +426,16 @@ def test_win64_dll_under_wine(built, tmp_path):
         built, tmp_path, tmp_path / "driver.exe", fmu_build.MINGW, libs=("-static",)
     )
     env = os.environ | {"WINEDEBUG": "-all", "WINEPREFIX": str(tmp_path / "wine")}
-    out = subprocess.run(
-        [wine, str(exe), str(dll), "smoke", built["guid"]],
-        capture_output=True,
-        text=True,
-        env=env,
-        timeout=600,
-    )
-    x, y, theta = (float(v) for v in out.stdout.split()[-3:])
-    np.testing.assert_allclose([x, y, theta], python_displacement("low_re"), atol=1e-8)
+    for regime, ref in ((1, python_displacement("low_re")), (3, coupled_purcell(built))):
+        out = subprocess.run(
+            [wine, str(exe), str(dll), "smoke", built["guid"], str(regime)],
+            capture_output=True,
+            text=True,
+            env=env,
+            timeout=600,
+        )
+        x, y, theta = (float(v) for v in out.stdout.split()[-3:])
+        np.testing.assert_allclose([x, y, theta], ref, atol=1e-8, err_msg=f"regime {regime}")
 
 
 def test_ellipse_gait_matches_python(built):

@@ -144,12 +144,12 @@ static fmi2Component purcell(const char *guid, int regime)
     return c;
 }
 
-static int smoke(const char *guid)
+static int smoke(const char *guid, int regime)
 {
     const fmi2ValueReference vr[3] = {VR_X, VR_Y, VR_THETA};
     fmi2Real v[3];
     int i;
-    fmi2Component c = purcell(guid, 1);
+    fmi2Component c = purcell(guid, regime);
     if (!c) return 1;
     for (i = 0; i < 100; ++i)
         if (F.DoStep(c, 0.01 * i, 0.01, fmi2True) != fmi2OK) return 1;
@@ -293,7 +293,7 @@ static int cycles(const char *guid, int n)
 {
     int k;
     for (k = 0; k < n; ++k) {
-        fmi2Component c = purcell(guid, 1 + k % 2), c2;
+        fmi2Component c = purcell(guid, 1 + k % 3), c2; /* all three regimes */
         fmi2FMUstate st = NULL, st2 = NULL;
         size_t size = 0;
         fmi2Byte *bytes;
@@ -339,7 +339,7 @@ int main(int argc, char **argv)
         fprintf(stderr, "usage: fmi2_driver LIBRARY smoke|misuse|fuzz|cycles|bench GUID [N [SEED]]\n");
         return 2;
     }
-    if (!strcmp(argv[2], "smoke")) return smoke(argv[3]);
+    if (!strcmp(argv[2], "smoke")) return smoke(argv[3], argc > 4 ? atoi(argv[4]) : 1);
     if (!strcmp(argv[2], "misuse")) return misuse(argv[3]);
     if (!strcmp(argv[2], "fuzz")) return fuzz(argv[3], argc > 4 ? atoi(argv[4]) : 1000, argc > 5 ? (unsigned)atoi(argv[5]) : 1u);
     if (!strcmp(argv[2], "cycles")) return cycles(argv[3], argc > 4 ? atoi(argv[4]) : 100);
