@@ -68,7 +68,7 @@ def main() -> None:
 
     serial = sum(s for s, _ in jobs.values())
     print(f"dependency install (uv sync, excluded): {install:.1f} s")
-    print(f"cold end-to-end: {cold:.1f} s  (aim ≤ 60 s)")
+    print(f"cold end-to-end: {cold:.1f} s  (aim ≤ 90 s with the coupled model, issue 11)")
     print(
         f"  baseline, sum of {len(jobs)} job times (one core): {serial:.1f} s"
         f" → ×{serial / cold:.2f} from running jobs in parallel"
