@@ -91,7 +91,7 @@ def shape_axes(ax, half_width: float, title: str | None = None) -> None:
     if abs(half_width - np.pi) < 1e-9:
         labels = ["−π", "−π/2", "0", "π/2", "π"]
     else:
-        labels = [f"{t:.2g}" for t in ticks]
+        labels = [f"{t:.2g}".replace("-", "−") for t in ticks]
     ax.set_xticks(ticks, labels)
     ax.set_yticks(ticks, labels)
     ax.set_xlabel("α₁ (rad)")

@@ -13,7 +13,9 @@ rule connection_table:
         case="|".join(COUPLED),
     conda:
         "../workflow/envs/swimgeom.yaml"
-    threads: workflow.cores
+    # all cores: Snakemake caps a job's threads at --cores (workflow.cores would be undefined
+    # when a report is built)
+    threads: 64
     params:
         flags=lambda w: " ".join(
             f"--param {k}={v}" for k, v in sorted(CASES[w.case][1].items())

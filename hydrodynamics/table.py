@@ -155,12 +155,10 @@ def build(params: dict[str, Any], points: int, workers: int | None = None) -> di
         "solver_accuracy": float(np.nanmax(acc)) if np.any(np.isfinite(acc)) else None,
         "interpolation_error": errors,
         "check_shapes": CHECK_SHAPES,
-        "solve_seconds": elapsed,
-        "seconds_per_shape_per_worker": elapsed * workers / all1.size,
-        "workers": workers,
-    }
+    }  # timings and worker counts only in the log: the file is the same bytes on any machine
     _progress(
-        f"{swimmer.hydrodynamics}: {all1.size} shapes in {elapsed:.1f} s on {workers} workers; "
+        f"{swimmer.hydrodynamics}: {all1.size} shapes in {elapsed:.1f} s on {workers} workers "
+        f"({elapsed * workers / all1.size * 1e3:.1f} ms per shape per worker); "
         f"interpolation error at {CHECK_SHAPES} random shapes: "
         + ", ".join(f"{k} {v:.1e}" for k, v in errors.items())
     )

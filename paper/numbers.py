@@ -46,10 +46,5 @@ out["tables"] = {}
 for path in inp.tables:
     with np.load(path) as f:
         report = json.loads(str(f["report"]))
-    # timings are left out for reproducible bytes
-    out["tables"][Path(path).parent.name] = {
-        k: v
-        for k, v in report.items()
-        if k not in ("solve_seconds", "seconds_per_shape_per_worker")
-    }
+    out["tables"][Path(path).parent.name] = report
 write_json(Path(snakemake.output[0]), out)

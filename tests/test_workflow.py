@@ -85,13 +85,23 @@ def test_outputs_exist_and_are_consistent(clean_run):
 
 
 def test_report_has_every_figure_and_clean_captions(clean_run):
+    """The report as the README's first command builds it: without --cores (a rule that
+    needs the core count to parse would fail here)."""
     repo, _ = clean_run
-    result = run(repo, "--report", "results/report.html")
+    no_cores = [a for a in SNAKEMAKE if a not in ("--cores", "2")]
+    result = subprocess.run(
+        [*no_cores, "--report", "results/report.html"],
+        cwd=repo,
+        capture_output=True,
+        text=True,
+        check=True,
+        env=os.environ | {"SWIMGEOM_CACHE": str(repo.parent / "cache")},
+    )
     log = result.stdout + result.stderr
     assert "ERROR/" not in log and "WARNING/" not in log, log[-2000:]  # docutils caption problems
     html = (repo / "results/report.html").read_text(errors="replace")
     assert "in the order data flows through them" in html  # the landing page describes it
-    for fig in ("fig1_model", "fig7_optimal_stroke", "fig9_added_mass"):
+    for fig in ("fig1_model", "fig7_optimal_stroke", "fig9_added_mass", "fig11_coupled_purcell"):
         assert f"{fig}.png" in html
 
 
@@ -267,4 +277,4 @@ def test_every_number_in_numbers_json_comes_from_its_result(clean_run):
     for case, quoted in numbers["tables"].items():
         with np.load(repo / f"results/{case}/connection_table.npz") as f:
             report = json.loads(str(f["report"]))
-        assert quoted == {k: v for k, v in report.items() if "seconds" not in k}
+        assert quoted == report
