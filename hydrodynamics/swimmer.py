@@ -198,12 +198,11 @@ class CoupledSwimmer(ConnectionFromGeometry):
     def calibration(self) -> tuple[tuple[float, int, float], ...]:
         """(clearance in L, nodes per ellipse, accuracy) at probe shapes across the grid
         domain, easiest first: the coarsest ladder level whose A and ∂A differ from the next
-        level's by < ACCURACY. Probes bend one joint, both alike (C shape) or opposite (S
-        shape), up to the domain's corners; nodes never decrease as the clearance shrinks."""
+        level's by < ACCURACY. Probes bend one joint or both alike (C shape: the S shape of the
+        same bend has the same neighbour clearance and its end links farther apart), up to
+        the domain's corners; nodes never decrease as the clearance shrinks."""
         w = self.domain.grid
-        probes = [(0.0, 0.0)] + [
-            (f * w, g * f * w) for f in (0.4, 0.7, 0.85, 1.0) for g in (0.0, 1.0, -1.0)
-        ]
+        probes = [(0.0, 0.0)] + [(f * w, g * f * w) for f in (0.4, 0.7, 0.85, 1.0) for g in (0, 1)]
         gaps = self.clearances(*np.array(probes).T)
         out, level = [], 0
         for k in np.argsort(-gaps):  # easiest first: climbs start where the last one ended

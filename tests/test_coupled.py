@@ -89,6 +89,11 @@ def test_decoupled_equals_closed_form_potential_flow():
     for name in ("A", "dA", "M", "dM"):
         got, want = getattr(numeric, name), getattr(closed, name)
         np.testing.assert_allclose(got, want, atol=1e-10 * np.abs(want).max(), err_msg=name)
+    omega = swimmer(hydrodynamics="decoupled", joint_gap=0.15, **params).omega(*SHAPES.T)
+    want = numeric_swimmer("high_re", joint_gap=0.15, added_mass="potential_flow", **params).omega(
+        *SHAPES.T
+    )
+    np.testing.assert_allclose(omega, want, atol=1e-10 * np.abs(want).max())  # c_tow uses Ω
 
 
 @pytest.fixture(scope="module")
@@ -151,6 +156,40 @@ def test_automatic_resolution_meets_its_accuracy(geometry):
     np.testing.assert_array_less(np.abs(geo.dA - fine.dA).max(axis=(-1, -2, -3)), 1e-8)
 
 
+def test_clearance_against_an_independent_minimisation():
+    """The clearance of separated ellipses at random poses equals the minimum distance found
+    by Nelder–Mead from the best of a dense sampling, to 1e-10 (a wrong Newton step, tangent
+    or sampling would leave the coarse sampled distance, off by up to 1e-3 here)."""
+    from scipy.optimize import minimize
+
+    e = Ellipse(1.0, 0.12, 8)
+    rng = np.random.default_rng(8)
+    t = np.linspace(0, TWO_PI, 2000, endpoint=False)
+
+    def point(pose, u):
+        c, s_ = np.cos(pose[2]), np.sin(pose[2])
+        x, y = e.a * np.cos(u), e.b * np.sin(u)
+        return np.stack([pose[0] + c * x - s_ * y, pose[1] + s_ * x + c * y], -1)
+
+    checked = 0
+    while checked < 6:
+        p1 = np.array([0.0, 0.0, rng.uniform(-3, 3)])
+        p2 = np.array([*rng.uniform(-1.5, 1.5, 2), rng.uniform(-3, 3)])
+        got = float(clearance(e, p1, p2))
+        if got < 0.01:
+            continue  # overlapping or touching: not this test's case
+        d = np.linalg.norm(point(p1, t)[:, None] - point(p2, t)[None], axis=-1)
+        i, j = np.unravel_index(np.argmin(d), d.shape)
+        best = minimize(
+            lambda v, p1=p1, p2=p2: np.sum((point(p1, v[0]) - point(p2, v[1])) ** 2),
+            [t[i], t[j]],
+            method="Nelder-Mead",
+            options={"xatol": 1e-12, "fatol": 1e-16},
+        )
+        assert abs(got - np.sqrt(best.fun)) < 1e-10, (p1, p2, got, np.sqrt(best.fun))
+        checked += 1
+
+
 def test_domain_and_refusals():
     s = swimmer(hydrodynamics="coupled")
     d = s.domain
@@ -159,8 +198,11 @@ def test_domain_and_refusals():
     a = np.linspace(-d.grid, d.grid, 15)
     a1, a2 = np.meshgrid(a, a)
     assert s.clearances(a1, a2).min() >= d.clearance_grid * (1 - 1e-6)
-    with pytest.raises(UnresolvedShape, match=r"\(2\.5, 2\.5\).*overlap"):
+    with pytest.raises(UnresolvedShape, match=r"\(2\.5, 2\.5\).*overlap") as err:
         s.geometry(2.5, 2.5)
+    need = 0.01 * s.values["a"]  # MIN_CLEARANCE a, in metres (length 1)
+    assert f"needs ≥ {need:.3g} m" in str(err.value)
+    assert f"{s.clearances(2.5, 2.5) * s.values['L']:.3g} m" in str(err.value)
     with pytest.raises(UnresolvedShape, match="closer than the solver"):
         s.geometry(d.valid + 1e-3, d.valid + 1e-3)
     # clearance: two ellipses side by side at a known distance
