@@ -25,10 +25,12 @@
 }
 
 // figures float to the top or bottom of a page, so a large one leaves no half-empty page
-#let fig(name, caption, width: 100%) = figure(
+// captions come from the table of figures, which also drives their rules and report captions
+#let FIGURES = yaml("/figures/figures.yaml")
+#let fig(name, width: 100%) = figure(
   image("/results/figures/" + name + ".png", width: width),
   placement: auto,
-  caption: [#caption #text(size: 8pt, fill: gray.darken(30%))[(script #raw("figures/" + name + ".py"), config `config/config.yaml`)]],
+  caption: [#FIGURES.find(f => f.name == name).title #text(size: 8pt, fill: gray.darken(30%))[(script #raw("figures/" + name + ".py"), config `config/config.yaml`)]],
 )
 
 #align(center)[
@@ -73,7 +75,7 @@ comes out of the same generic computation. Both regimes run through one code pat
 (per-link tensor $arrow.r sum J^T T J arrow.r A$); so do the kinematic snake ($r -> infinity$
 without rotational drag) and the floating snake (no added mass).
 
-#fig("fig1_model", [The model and its coordinates.]) <fig1>
+#fig("fig1_model") <fig1>
 
 = Connection vector fields
 
@@ -81,7 +83,7 @@ The rows of $-A$ are vector fields on the shape space, $xi_k = arrow(A)^k dot do
 (@fig2). As in the paper, both swimmers' fields look alike: both fluids resist lateral link
 motion more than longitudinal motion.
 
-#fig("fig2_connection_fields", [Connection vector fields in the original coordinates.]) <fig2>
+#fig("fig2_connection_fields") <fig2>
 
 = Height functions
 
@@ -90,7 +92,7 @@ over the enclosed area (@fig3); a clockwise loop around negative height gives a 
 displacement. For translation, the bracket term makes the total height function
 $D A = "curl" arrow(A) + [arrow(A)_1, arrow(A)_2]$ only an estimate.
 
-#fig("fig3_theta_height", [θ height functions.]) <fig3>
+#fig("fig3_theta_height") <fig3>
 
 = Optimized coordinates
 
@@ -107,8 +109,8 @@ $(alpha_2 - alpha_1) slash 3$ is #r(low.coordinates_check.rms_beta_theta_minus_m
 and #r(high.coordinates_check.rms_beta_theta_minus_mean_orientation) rad, against an RMS mean
 orientation of #r(low.coordinates_check.rms_mean_orientation) rad (@fig4, @fig5).
 
-#fig("fig4_optimized_shapes", [The swimmer in original and optimized coordinates.]) <fig4>
-#fig("fig5_optimized_fields", [Fields and height functions in optimized coordinates.]) <fig5>
+#fig("fig4_optimized_shapes") <fig4>
+#fig("fig5_optimized_fields") <fig5>
 
 = Purcell's stroke
 
@@ -136,7 +138,7 @@ estimate in original coordinates is within #pct(low.max_rel_error_cbvi_original)
 #pct(high.max_rel_error_cbvi_original), and the plain original-coordinate BVI is off by up to
 #pct(low.max_rel_error_bvi_original) (@fig6).
 
-#fig("fig6_purcell", [Purcell strokes and the resulting displacements.]) <fig6>
+#fig("fig6_purcell") <fig6>
 
 = Optimal strokes
 
@@ -173,8 +175,8 @@ axis, along the diagonal well, though it is only mildly elongated (aspect ratio
 #r(sh.best_ellipse.principal_axes.aspect, d: 2)): with the kinetic-energy path length as the
 cost, a rounder, shorter path beats following the well to its ends (@fig8).
 
-#fig("fig7_optimal_stroke", [Optimal low-Re strokes.]) <fig7>
-#fig("fig8_high_re_optimal", [High-Re optimal stroke and best ellipse.], width: 62%) <fig8>
+#fig("fig7_optimal_stroke") <fig7>
+#fig("fig8_high_re_optimal", width: 62%) <fig8>
 
 = Rotational added mass
 
@@ -185,7 +187,7 @@ $rho (a^2 - b^2)^2$, the peak of $|"curl" arrow(A)^theta|$ changes from
 #r(N.added_mass.max_abs_difference)); the Purcell peak moves from #r(high.peak_dx, d: 4) to
 #r(pf.peak_dx, d: 4) body lengths per cycle at $a = #r(pf.peak_amplitude, d: 6)$ rad (@fig9).
 
-#fig("fig9_added_mass", [Printed versus potential-flow rotational added mass.]) <fig9>
+#fig("fig9_added_mass") <fig9>
 
 = Hydrodynamic coupling at high Re
 
@@ -235,9 +237,9 @@ the corners of the shape space (@fig10), and within the joint limit $|alpha_i| <
 #ce.joint_limit$ rad the largest displacement per cycle goes from
 #r(de.max_displacement.distance, d: 4) to #r(ce.max_displacement.distance, d: 4).
 
-#fig("fig10_coupled_heights", [Height functions, decoupled versus coupled ellipses.]) <fig10>
-#fig("fig11_coupled_purcell", [Purcell sweep: coupling and geometry.], width: 80%) <fig11>
-#fig("fig12_coupled_strokes", [Most efficient strokes, decoupled and coupled.]) <fig12>
+#fig("fig10_coupled_heights") <fig10>
+#fig("fig11_coupled_purcell", width: 80%) <fig11>
+#fig("fig12_coupled_strokes") <fig12>
 
 = Errata
 

@@ -1,17 +1,3 @@
-FIGURES = [
-    "fig1_model",
-    "fig2_connection_fields",
-    "fig3_theta_height",
-    "fig4_optimized_shapes",
-    "fig5_optimized_fields",
-    "fig6_purcell",
-    "fig7_optimal_stroke",
-    "fig8_high_re_optimal",
-    "fig9_added_mass",
-    "fig10_coupled_heights",
-    "fig11_coupled_purcell",
-    "fig12_coupled_strokes",
-]
 SUMMARY_CASES = ["low_re", *HIGH_RE_CASES]
 
 
@@ -46,6 +32,7 @@ rule paper:
         bibliography="paper/references.bib",
         code=SOURCES["paper"],
         numbers="results/paper/numbers.json",
+        figure_table="figures/figures.yaml",
         figures=expand("results/figures/{fig}.png", fig=FIGURES),
     output:
         pdf=report(

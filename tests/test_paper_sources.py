@@ -17,3 +17,21 @@ def test_citations_and_references_match():
 def test_no_prime_for_an_apostrophe():
     """Typst turns an apostrophe after a digit into a prime (link 1′s)."""
     assert not re.search(r"\d's", (PAPER / "paper.typ").read_text())
+
+
+def test_one_table_of_figures():
+    """figures/figures.yaml is the one list of figures: each entry has its script, a paper
+    title and a report caption; every script is in it; the paper shows each once and writes
+    no caption of its own."""
+    import yaml
+
+    figures = PAPER.parent / "figures"
+    table = yaml.safe_load((figures / "figures.yaml").read_text())
+    names = [f["name"] for f in table]
+    assert len(set(names)) == len(names)
+    assert all(f["title"].strip() and f["caption"].strip() for f in table)
+    assert {p.stem for p in figures.glob("fig*.py")} == set(names)
+    text = (PAPER / "paper.typ").read_text()
+    assert sorted(re.findall(r'#fig\("(\w+)"', text)) == sorted(names)
+    assert not re.search(r'#fig\("\w+", \[', text)  # no caption written in the paper
+    assert [p.name for p in (figures / "captions").iterdir()] == ["figure.rst"]  # one template
