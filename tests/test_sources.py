@@ -32,3 +32,31 @@ def test_every_subpackage_is_followed():
     setup = tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["setuptools"]
     assert set(PACKAGES) == {name.split(".", 1)[1] for name in setup["package-dir"]}
     assert "hydrodynamics/swimmer.py" in closure("swimgeom.model.cli")  # tables load through it
+
+
+def test_lazy_package_attributes_count_only_when_asked_for(tmp_path, monkeypatch):
+    """A package's lazy ``__getattr__`` imports (derivation/__init__.py loads the SymPy
+    derivation that way) belong to importers that ask the package for such a name, not to
+    everyone importing one of its submodules: the figures do not depend on the derivation's
+    SymPy code, a ``from swimgeom.derivation import derive`` does."""
+    from swimgeom.workflow import sources
+
+    pkg = tmp_path / "derivation"
+    pkg.mkdir()
+    (pkg / "__init__.py").write_text(
+        "from .parameters import P\n\n"
+        "def __getattr__(name):\n    from . import swimmer\n    return swimmer.derive\n"
+    )
+    (pkg / "parameters.py").write_text("P = 1\n")
+    (pkg / "swimmer.py").write_text("derive = 2\n")
+    app = tmp_path / "model"
+    app.mkdir()
+    (app / "__init__.py").write_text("")
+    (app / "eager.py").write_text("from swimgeom.derivation.parameters import P\n")
+    (app / "named.py").write_text("from swimgeom.derivation import P\n")
+    (app / "lazy.py").write_text("from swimgeom.derivation import derive\n")
+    monkeypatch.setattr(sources, "ROOT", tmp_path)
+    for module in ("eager", "named"):
+        assert "derivation/swimmer.py" not in sources.closure(f"swimgeom.model.{module}")
+    assert "derivation/swimmer.py" in sources.closure("swimgeom.model.lazy")
+    assert "derivation/swimmer.py" not in closure("swimgeom.figures.common")

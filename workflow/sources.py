@@ -21,26 +21,61 @@ def _file(module: str) -> Path | None:
     return None
 
 
-def _imports(path: Path, module: str) -> set[str]:
+def _import_names(node: ast.AST, package: str) -> set[str]:
+    """Modules an import statement names: ``from X import a`` names X and X.a (a submodule,
+    if there is one)."""
+    if isinstance(node, ast.Import):
+        return {alias.name for alias in node.names}
+    if node.level:
+        base = package.rsplit(".", node.level - 1)[0] if node.level > 1 else package
+        base = f"{base}.{node.module}" if node.module else base
+    else:
+        base = node.module or ""
+    return {base} | {f"{base}.{alias.name}" for alias in node.names}
+
+
+def _imports(path: Path, module: str) -> tuple[set[str], set[str], set[str]]:
+    """(modules imported when the module runs — imports inside functions included, names a
+    ``from`` import asks of a module it did not find as a file, and the imports of a
+    package's lazy ``__getattr__``, which run only when a name it does not define is asked
+    for)."""
     package = module if path.name == "__init__.py" else module.rsplit(".", 1)[0]
-    found = set()
-    for node in ast.walk(ast.parse(path.read_text(), str(path))):
-        if isinstance(node, ast.Import):
-            found.update(alias.name for alias in node.names)
-        elif isinstance(node, ast.ImportFrom):
-            if node.level:
-                base = package.rsplit(".", node.level - 1)[0] if node.level > 1 else package
-                base = f"{base}.{node.module}" if node.module else base
-            else:
-                base = node.module or ""
-            found.add(base)
-            found.update(f"{base}.{alias.name}" for alias in node.names)  # submodules
-    return found
+    tree = ast.parse(path.read_text(), str(path))
+    lazy_nodes = set()
+    for node in tree.body:
+        if isinstance(node, ast.FunctionDef) and node.name == "__getattr__":
+            lazy_nodes = {id(n) for n in ast.walk(node)}
+    eager, lazy, asked = set(), set(), set()
+    for node in ast.walk(tree):
+        if isinstance(node, (ast.Import, ast.ImportFrom)):
+            names = _import_names(node, package)
+            (lazy if id(node) in lazy_nodes else eager).update(names)
+            if isinstance(node, ast.ImportFrom):
+                base = min(names, key=len)
+                asked.update(f"{base}:{alias.name}" for alias in node.names)
+    return eager, asked, lazy
+
+
+def _defines(path: Path) -> set[str]:
+    """Names a module binds at its top level."""
+    out = set()
+    for node in ast.parse(path.read_text(), str(path)).body:
+        if isinstance(node, (ast.FunctionDef, ast.ClassDef)):
+            out.add(node.name)
+        elif isinstance(node, (ast.Import, ast.ImportFrom)):
+            out.update((a.asname or a.name).split(".")[0] for a in node.names)
+        elif isinstance(node, ast.Assign):
+            out.update(t.id for t in node.targets if isinstance(t, ast.Name))
+    return out
 
 
 def closure(*modules: str) -> list[str]:
-    """Repo-relative paths of ``modules`` and of every swimgeom module they import."""
+    """Repo-relative paths of ``modules`` and of every swimgeom module they import (a
+    package's lazy ``__getattr__`` imports count only for importers asking it for a name it
+    does not define)."""
     seen: dict[str, Path] = {}
+    lazy: dict[str, set[str]] = {}
+    asked: set[str] = set()
     todo = list(modules)
     while todo:
         module = todo.pop()
@@ -51,5 +86,12 @@ def closure(*modules: str) -> list[str]:
         parent = module.rsplit(".", 1)[0]
         if parent != module and parent.count(".") >= 1:
             todo.append(parent)  # importing a.b.c runs a/b/__init__.py
-        todo.extend(_imports(path, module))
+        eager, wants, lazy[module] = _imports(path, module)
+        todo.extend(eager)
+        asked |= wants
+        for request in list(asked):  # a name no file or top-level binding provides
+            base, name = request.split(":")
+            if base in seen and _file(f"{base}.{name}") is None:
+                if name not in _defines(seen[base]):
+                    todo.extend(lazy.get(base, ()))
     return sorted({str(p.relative_to(ROOT)) for p in seen.values()})
