@@ -317,12 +317,12 @@ static int cycles(const char *guid, int n)
     return 0;
 }
 
-static int bench(const char *guid, long n)
+static int bench(const char *guid, long n, int regime)
 {
     long i;
     clock_t t0;
     double secs;
-    fmi2Component c = purcell(guid, 1);
+    fmi2Component c = purcell(guid, regime);
     if (!c) return 1;
     t0 = clock();
     for (i = 0; i < n; ++i)
@@ -336,13 +336,13 @@ static int bench(const char *guid, long n)
 int main(int argc, char **argv)
 {
     if (argc < 4 || load(argv[1]) != 0) {
-        fprintf(stderr, "usage: fmi2_driver LIBRARY smoke|misuse|fuzz|cycles|bench GUID [N [SEED]]\n");
+        fprintf(stderr, "usage: fmi2_driver LIBRARY smoke|misuse|fuzz|cycles|bench GUID [N [SEED|REGIME]]\n");
         return 2;
     }
     if (!strcmp(argv[2], "smoke")) return smoke(argv[3], argc > 4 ? atoi(argv[4]) : 1);
     if (!strcmp(argv[2], "misuse")) return misuse(argv[3]);
     if (!strcmp(argv[2], "fuzz")) return fuzz(argv[3], argc > 4 ? atoi(argv[4]) : 1000, argc > 5 ? (unsigned)atoi(argv[5]) : 1u);
     if (!strcmp(argv[2], "cycles")) return cycles(argv[3], argc > 4 ? atoi(argv[4]) : 100);
-    if (!strcmp(argv[2], "bench")) return bench(argv[3], argc > 4 ? atol(argv[4]) : 1000000L);
+    if (!strcmp(argv[2], "bench")) return bench(argv[3], argc > 4 ? atol(argv[4]) : 1000000L, argc > 5 ? atoi(argv[5]) : 1);
     return 2;
 }
