@@ -1,0 +1,81 @@
+"""Mutation testing of the Python physics core with cosmic-ray (issue 15). Prints the
+surviving mutants; asserts nothing. Not part of `.ci/run`: each mutant costs a test run.
+
+    uv run python benchmarks/mutation_py.py hydrodynamics/potential_flow.py \
+        [--sample N] [--seed S] [--tests "tests/test_coupled.py -k 'not tabulated'"]
+
+Makes a cosmic-ray session of every mutant of the file, keeps a seeded random sample of N (the
+rest are marked skipped, as cosmic-ray's own filters do), runs the sample with the test
+command (`python -m pytest -x -q` and the --tests arguments, default the fast suite), and
+prints each survivor with its operator, line and source. cosmic-ray mutates the file in place
+and restores it after each mutant: do not edit or commit while it runs.
+"""
+
+import argparse
+import random
+import shlex
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+from cosmic_ray.work_db import WorkDB, use_db
+from cosmic_ray.work_item import TestOutcome, WorkerOutcome, WorkResult
+
+REPO = Path(__file__).resolve().parents[1]
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("module", help="a Python file of the repository to mutate")
+    p.add_argument("--sample", type=int, default=30, help="mutants to run (default 30)")
+    p.add_argument("--seed", type=int, default=1)
+    p.add_argument("--tests", default="tests -m 'not slow'", help="pytest arguments")
+    p.add_argument("--timeout", type=float, default=300.0, help="seconds per mutant")
+    args = p.parse_args()
+    module = (REPO / args.module).resolve()
+    if not module.is_file() or module.suffix != ".py":
+        sys.exit(f"{args.module}: not a Python file of this repository")
+    command = f"{shlex.quote(sys.executable)} -m pytest -x -q -p no:cacheprovider {args.tests}"
+    if subprocess.run(command, shell=True, cwd=REPO, capture_output=True).returncode:
+        sys.exit(f"the unmutated tests fail: {command}")
+    with tempfile.TemporaryDirectory() as tmp:
+        config, session = Path(tmp) / "cosmic-ray.toml", Path(tmp) / "session.sqlite"
+        config.write_text(
+            "[cosmic-ray]\n"
+            f"module-path = {str(module)!r}\n"
+            f"timeout = {args.timeout}\n"
+            "excluded-modules = []\n"
+            f"test-command = {command!r}\n"
+            "[cosmic-ray.distributor]\n"
+            'name = "local"\n'
+        )
+        subprocess.run(["cosmic-ray", "init", str(config), str(session)], cwd=REPO, check=True)
+        with use_db(str(session), WorkDB.Mode.open) as db:
+            items = list(db.pending_work_items)
+            keep = set(
+                random.Random(args.seed).sample(range(len(items)), min(args.sample, len(items)))
+            )
+            skipped = WorkResult(output="not sampled", worker_outcome=WorkerOutcome.SKIPPED)
+            db.set_multiple_results(
+                [it.job_id for k, it in enumerate(items) if k not in keep], skipped
+            )
+        print(f"{module.relative_to(REPO)}: {len(items)} mutants, running {len(keep)}", flush=True)
+        subprocess.run(["cosmic-ray", "exec", str(config), str(session)], cwd=REPO, check=True)
+        lines = module.read_text().splitlines()
+        survivors, ran = [], 0
+        with use_db(str(session), WorkDB.Mode.open) as db:
+            for item, result in db.completed_work_items:
+                if result.worker_outcome == WorkerOutcome.SKIPPED:
+                    continue
+                ran += 1
+                if result.test_outcome == TestOutcome.SURVIVED:
+                    m = item.mutations[0]
+                    survivors.append((m.start_pos[0], m.operator_name))
+    for line, operator in sorted(survivors):
+        print(f"SURVIVED line {line}: {operator}\n    {lines[line - 1].strip()}")
+    print(f"{len(survivors)} of {ran} sampled mutants survived")
+
+
+if __name__ == "__main__":
+    main()
