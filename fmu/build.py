@@ -23,7 +23,6 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import fmpy
-import numpy as np
 
 from swimgeom.derivation.parameters import STRUCTURAL, canonical
 from swimgeom.files.write import check_writable, write_atomic
@@ -172,11 +171,9 @@ def _zip(folder: Path, target: Path) -> None:
 
 def _read_coupled(path: Path, params: dict) -> str:
     """coupled_table.h from a connection table made for the coupled swimmer's parameters."""
-    from swimgeom.hydrodynamics.table import KEYS, load
+    from swimgeom.hydrodynamics.table import load
 
-    load(path, params)  # refused unless made for these parameters
-    with np.load(path, allow_pickle=False) as f:
-        return coupled_table_h({k: f[k] for k in KEYS}, canonical("high_re", **params))
+    return coupled_table_h(load(path, params))  # refused unless made for these parameters
 
 
 def build(codegen: Path, coordinates: list[Path], table: Path, out: Path) -> list[Path]:

@@ -113,9 +113,18 @@ class Bodies:
 
     def __init__(self, ellipse: Ellipse, count: int):
         self.ellipse, self.count = ellipse, count
-        block = 0.5 * np.eye(ellipse.nodes) - ellipse.self_double_layer
-        self._self_block = block
-        self._self_rhs = block @ ellipse.isolated_potential  # −S f = (½ − K) φ_iso on a body
+        N = ellipse.nodes
+        self._rows = [slice(i * N, (i + 1) * N) for i in range(count)]
+        block = 0.5 * np.eye(N) - ellipse.self_double_layer
+        # the shape-independent parts: self blocks of the system and of the right-hand side
+        # (−S f = (½ − K) φ_iso on a body), and the Neumann data of every mode
+        self._system = np.zeros((count * N, count * N))
+        self._rhs = np.zeros((count * N, 3 * count))
+        self._data = np.zeros((count * N, 3 * count))
+        for i, rows in enumerate(self._rows):
+            self._system[rows, rows] = block
+            self._rhs[rows, 3 * i : 3 * i + 3] = block @ ellipse.isolated_potential
+            self._data[rows, 3 * i : 3 * i + 3] = ellipse.data
 
     def solve(self, poses: np.ndarray, velocities: np.ndarray) -> Solution:
         """Added mass at body poses (n, 3) (x, y, θ in a common frame) and its derivatives.
@@ -135,23 +144,25 @@ class Bodies:
         nudot = vel[..., None, 2:3] * np.stack([-nu[..., 1], nu[..., 0]], -1)[None]
         moving = np.any(vel != 0, axis=-1)  # (S, n)
 
-        size, dim = n * N, 3 * n
-        system = np.zeros((size, size))
-        rhs = np.zeros((size, dim))
-        data = np.zeros((size, dim))
-        rows = [slice(i * N, (i + 1) * N) for i in range(n)]
-        for i in range(n):
-            system[rows[i], rows[i]] = self._self_block
-            rhs[rows[i], 3 * i : 3 * i + 3] = self._self_rhs
-            data[rows[i], 3 * i : 3 * i + 3] = e.data
+        # the double layer between bodies i and j, and its rate, from d = x_a − y_b (a on i, b on
+        # j) in both directions: on j (spec "abk,bk->ab") it is k_ij; on i ("abk,ak->ab") it is
+        # −k_jiᵀ, since x_j − x_i = −d
+        def double_layer(spec, d, r2, nu):
+            return c_k * np.einsum(spec, d, nu) / r2
+
+        def double_layer_rate(spec, d, dd, r2, rate, nu, nudot, k):
+            return c_k * (np.einsum(spec, dd, nu) + np.einsum(spec, d, nudot)) / r2 - k * rate
+
+        on_j, on_i = "abk,bk->ab", "abk,ak->ab"
+        rows, dim = self._rows, 3 * n
+        system, rhs = self._system.copy(), self._rhs.copy()
         pairs = {}
         for i in range(n):
             for j in range(i + 1, n):
                 d = x[i][:, None] - x[j][None]  # x_a − y_b, a on body i, b on body j
                 r2 = np.einsum("abk,abk->ab", d, d)
                 s = c_s * np.log(r2)
-                k_ij = c_k * np.einsum("abk,bk->ab", d, nu[j]) / r2
-                k_ji = -c_k * (np.einsum("abk,ak->ab", d, nu[i]) / r2).T
+                k_ij, k_ji = double_layer(on_j, d, r2, nu[j]), -double_layer(on_i, d, r2, nu[i]).T
                 system[rows[i], rows[j]] = -k_ij
                 system[rows[j], rows[i]] = -k_ji
                 rhs[rows[i], 3 * j : 3 * j + 3] = -s @ e.data
@@ -159,7 +170,7 @@ class Bodies:
                 pairs[i, j] = (d, r2, k_ij, k_ji)
         lu = sla.lu_factor(system, check_finite=False)
         phi = sla.lu_solve(lu, rhs, check_finite=False)
-        adjoint = sla.lu_solve(lu, h * data, trans=1, check_finite=False)
+        adjoint = sla.lu_solve(lu, h * self._data, trans=1, check_finite=False)
         mass = -adjoint.T @ rhs
         # ∂M = −Ψᵀ (∂RHS + ∂K Φ), Ψ = (½ − K)⁻ᵀ h f: only pairs with a moving body contribute
         deriv = np.zeros((len(vel), dim, dim))
@@ -169,23 +180,8 @@ class Bodies:
                     continue
                 dd = xdot[m, i][:, None] - xdot[m, j][None]
                 rate = 2 * np.einsum("abk,abk->ab", d, dd) / r2  # ∂r²/r²
-                dk_ij = (
-                    c_k
-                    * (np.einsum("abk,bk->ab", dd, nu[j]) + np.einsum("abk,bk->ab", d, nudot[m, j]))
-                    / r2
-                    - k_ij * rate
-                )
-                dk_ji = (
-                    -c_k
-                    * (
-                        (
-                            np.einsum("abk,ak->ab", dd, nu[i])
-                            + np.einsum("abk,ak->ab", d, nudot[m, i])
-                        )
-                        / r2
-                    ).T
-                    - k_ji * rate.T
-                )
+                dk_ij = double_layer_rate(on_j, d, dd, r2, rate, nu[j], nudot[m, j], k_ij)
+                dk_ji = -double_layer_rate(on_i, d, dd, r2, rate, nu[i], nudot[m, i], -k_ji.T).T
                 ds = c_s * rate
                 psi_i, psi_j = adjoint[rows[i]], adjoint[rows[j]]
                 deriv[m, :, 3 * j : 3 * j + 3] += psi_i.T @ (ds @ e.data)

@@ -17,9 +17,7 @@ rule connection_table:
     # when a report is built)
     threads: 64
     params:
-        flags=lambda w: " ".join(
-            f"--param {k}={v}" for k, v in sorted(CASES[w.case][1].items())
-        ),
+        flags=case_params,
         points=config["coupled"]["table_points"],
     shell:
         "swimgeom table high_re {params.flags} --points {params.points}"

@@ -87,33 +87,31 @@ class CoupledSwimmer(ConnectionFromGeometry):
         self.values = symbol_values("high_re", given)
         self._length = self.values["L"]
         self._density = self.values["rho"]
-        # the chain's kinematics and the link bodies come from the derivation's generated code
-        self._chain = numeric_swimmer(
-            "high_re", **{**given, "hydrodynamics": "paper", "resolution": None}
-        )
-        a, b = self.values["a"] / self._length, self.values["b"] / self._length
-        self._a, self._b = a, b
         self.gap = float(given["joint_gap"])
         self.resolution = None if given["resolution"] is None else int(given["resolution"])
-        L = self._length
-        body = self._chain.body_inertia() / (self._density * np.array([L**2, L**2, L**4]))
-        self._body = np.kron(np.eye(3), np.diag(body))  # nondimensional, 9×9
-        self._rows = np.array([L, L, 1.0])[:, None]
+        # the chain's kinematics and the link bodies come from the derivation's generated code:
+        # as given (link_poses), and at unit half-length and unit fluid density, the solver's
+        # nondimensional units (the same swimmer, scaled)
+        closed = {**given, "hydrodynamics": "paper", "resolution": None}
+        self._chain = numeric_swimmer("high_re", **closed)
+        ratio = given["body_density"]
+        ratio = None if ratio is None else float(ratio) / float(given["fluid_density"])
+        self._unit = numeric_swimmer(
+            "high_re", **{**closed, "length": 6.0, "fluid_density": 1.0, "body_density": ratio}
+        )
+        self._a, self._b = self._unit.values["a"], self._unit.values["b"]
+        self._body = np.kron(np.eye(3), np.diag(self._unit.body_inertia()))  # 9×9
+        self._isolated = np.kron(np.eye(3), Ellipse(self._a, self._b, 8).isolated_added_mass)
 
     def poses_and_rates(self, alpha1, alpha2):
         """Nondimensional link poses (..., 3, 3), Jacobians (..., 9, 5) and ∂J (..., 2, 9, 5)."""
-        poses = self._chain.link_poses(alpha1, alpha2) / np.array([self._length, self._length, 1])
-        J, dJ = self._chain.link_jacobians(alpha1, alpha2)
-        scale = np.array([self._length, self._length, 1.0])
-        cols = np.array([self._length, self._length, 1.0, 1.0, 1.0])
-        J = J / scale[:, None] * cols
-        dJ = dJ / scale[:, None] * cols
+        J, dJ = self._unit.link_jacobians(alpha1, alpha2)
+        poses = self._unit.link_poses(alpha1, alpha2)
         return poses, J.reshape(*J.shape[:-3], 9, 5), dJ.reshape(*dJ.shape[:-4], 2, 9, 5)
 
     def clearances(self, alpha1, alpha2) -> np.ndarray:
         """Smallest body–body distance at shapes (...,), in units of L (negative: overlap)."""
-        a1, a2 = _as_shapes(alpha1, alpha2)
-        poses = self._chain.link_poses(a1, a2) / np.array([self._length, self._length, 1])
+        poses = self._unit.link_poses(*_as_shapes(alpha1, alpha2))
         e = Ellipse(self._a, self._b, 8)
         first = np.stack([poses[..., i, :] for i in (0, 1, 0)])  # the pairs 12, 23, 13 at once
         second = np.stack([poses[..., j, :] for j in (1, 2, 2)])
@@ -163,32 +161,33 @@ class CoupledSwimmer(ConnectionFromGeometry):
 
         return Domain(half_width(valid_c), half_width(grid_c), valid_c, grid_c)
 
-    def _solve_one(self, poses, J, dJ, nodes: int) -> tuple[Geometry, np.ndarray]:
-        """Nondimensional geometry and Ω of one shape at a resolution (0: decoupled)."""
+    def _added_mass(self, poses, J, nodes: int) -> tuple[np.ndarray, np.ndarray]:
+        """Nondimensional added mass (9×9) and ∂/∂α (2×9×9) of one shape (0 nodes: each
+        ellipse alone, exact)."""
         if nodes == 0:
-            iso = Ellipse(self._a, self._b, 8).isolated_added_mass
-            T, dT = np.kron(np.eye(3), iso), np.zeros((2, 9, 9))
-        else:
-            vel = np.moveaxis(J[:, 3:].reshape(3, 3, 2), -1, 0)  # (2 shapes, 3 links, 3)
-            s = _three_ellipses(self._a, self._b, nodes).solve(poses, vel)
-            T, dT = s.added_mass, s.derivative
-        return assemble(J[None], dJ[None], (T + self._body)[None], dT[None])
-
-    @staticmethod
-    def _change(fine: tuple, coarse: tuple) -> float:
-        (f, _), (c, _) = fine, coarse
-        return float(max(np.abs(f.A - c.A).max(), np.abs(f.dA - c.dA).max()))
+            return self._isolated, np.zeros((2, 9, 9))
+        vel = np.moveaxis(J[:, 3:].reshape(3, 3, 2), -1, 0)  # (2 shapes, 3 links, 3)
+        s = _three_ellipses(self._a, self._b, nodes).solve(poses, vel)
+        return s.added_mass, s.derivative
 
     def _adaptive(self, poses, J, dJ, level: int) -> tuple[tuple, int, float]:
-        """Climb the ladder from ``level`` until two levels agree to ACCURACY; the coarser of
-        the two is kept (its error is about the change: the convergence is exponential)."""
-        coarse = self._solve_one(poses, J, dJ, LADDER[level])
+        """Climb the ladder from ``level`` until two levels agree on A and ∂A to ACCURACY;
+        the coarser of the two is kept (its error is about the change: the convergence is
+        exponential). Returns ((added mass, its derivative), nodes, change)."""
+
+        def at(nodes):
+            T, dT = self._added_mass(poses, J, nodes)
+            return (T, dT), assemble(J[None], dJ[None], (T + self._body)[None], dT[None])[0]
+
+        coarse, g_coarse = at(LADDER[level])
         for k in range(level + 1, len(LADDER)):
-            fine = self._solve_one(poses, J, dJ, LADDER[k])
-            change = self._change(fine, coarse)
+            fine, g_fine = at(LADDER[k])
+            change = float(
+                max(np.abs(g_fine.A - g_coarse.A).max(), np.abs(g_fine.dA - g_coarse.dA).max())
+            )
             if change < ACCURACY:
                 return coarse, LADDER[k - 1], change
-            coarse = fine
+            coarse, g_coarse = fine, g_fine
         raise UnresolvedShape(
             f"the solver did not converge to {ACCURACY:g} with {LADDER[-1]} nodes per ellipse "
             f"(last change {change:.2g})"
@@ -239,39 +238,35 @@ class CoupledSwimmer(ConnectionFromGeometry):
         gaps = self.check_shapes(flat1, flat2)
         poses, J, dJ = self.poses_and_rates(flat1, flat2)
         count = flat1.size
-        parts = []
+        T, dT = np.empty((count, 9, 9)), np.empty((count, 2, 9, 9))
         nodes, accuracy = np.zeros(count, int), np.zeros(count)
         for k in range(count):
             if self.hydrodynamics == "decoupled":
-                parts.append(self._solve_one(poses[k], J[k], dJ[k], 0))
+                level = None
             elif self.resolution is not None:
-                parts.append(self._solve_one(poses[k], J[k], dJ[k], self.resolution))
-                nodes[k], accuracy[k] = self.resolution, np.nan
+                level, nodes[k], accuracy[k] = None, self.resolution, np.nan
             elif (calibrated := self._resolution_for(float(gaps[k]))) is not None:
-                nodes[k], accuracy[k] = calibrated
-                parts.append(self._solve_one(poses[k], J[k], dJ[k], int(nodes[k])))
+                level, (nodes[k], accuracy[k]) = None, calibrated
             else:
                 level = LADDER.index(self.default_resolution[0])
-                geo, nodes[k], accuracy[k] = self._adaptive(poses[k], J[k], dJ[k], level)
-                parts.append(geo)
+            if level is None:
+                T[k], dT[k] = self._added_mass(poses[k], J[k], int(nodes[k]))
+            else:
+                (T[k], dT[k]), nodes[k], accuracy[k] = self._adaptive(poses[k], J[k], dJ[k], level)
+        g, omega = assemble(J, dJ, T + self._body, dT)
+        # back to physical units, as swimgeom.derivation.numeric: lengths L, energy ρ L⁴
+        L, energy = self._length, self._density * self._length**4
+        rows = np.array([L, L, 1.0])[:, None]
+        s = 1.0 / np.array([L, L, 1.0, 1.0, 1.0])
         lead = a1.shape
-        e, rows = self._density * self._length**4, self._rows
-
-        def stack(name: str, shape: tuple, scale) -> np.ndarray:
-            return (np.concatenate([getattr(g, name) for g, _ in parts]) * scale).reshape(
-                *lead, *shape
-            )
-
-        s = 1.0 / np.array([self._length, self._length, 1.0, 1.0, 1.0])
-        omega = np.concatenate([o for _, o in parts]) * (e * s[:, None] * s[None, :])
-
         geo = Geometry(
-            stack("A", (3, 2), rows),
-            stack("dA", (2, 3, 2), rows),
-            stack("M", (2, 2), e),
-            stack("dM", (2, 2, 2), e),
+            (g.A * rows).reshape(*lead, 3, 2),
+            (g.dA * rows).reshape(*lead, 2, 3, 2),
+            (g.M * energy).reshape(*lead, 2, 2),
+            (g.dM * energy).reshape(*lead, 2, 2, 2),
         )
-        return geo, omega.reshape(*lead, 5, 5), nodes.reshape(lead), accuracy.reshape(lead)
+        omega = (omega * (energy * s[:, None] * s[None, :])).reshape(*lead, 5, 5)
+        return geo, omega, nodes.reshape(lead), accuracy.reshape(lead)
 
     def geometry(self, alpha1, alpha2) -> Geometry:
         """A, ∂A/∂α, M, ∂M/∂α at shapes (layouts as NumericSwimmer.geometry)."""

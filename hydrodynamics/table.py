@@ -16,7 +16,6 @@ File (``connection_table.npz``): alpha (nodes, descending, radians), geometry [i
 
 import json
 import os
-import sys
 import time
 from concurrent.futures import ProcessPoolExecutor
 from multiprocessing import get_context
@@ -27,6 +26,7 @@ import numpy as np
 
 from swimgeom.derivation.numeric import Geometry, _as_shapes, numeric_swimmer
 from swimgeom.derivation.parameters import canonical
+from swimgeom.files.progress import progress
 
 from .swimmer import ConnectionFromGeometry, CoupledSwimmer
 
@@ -77,10 +77,6 @@ def _solve_chunk(params: dict, measured: dict, a1, a2):
     return _flatten(geo), omega.reshape(len(a1), 25), nodes, acc
 
 
-def _progress(message: str) -> None:
-    print(f"[swimgeom] {message}", file=sys.stderr, flush=True)
-
-
 def build(params: dict[str, Any], points: int, workers: int | None = None) -> dict[str, Any]:
     """The table's arrays for resolved high-Re parameters (hydrodynamics coupled|decoupled)."""
     if int(points) != points or points < 3:
@@ -90,7 +86,7 @@ def build(params: dict[str, Any], points: int, workers: int | None = None) -> di
     t0 = time.perf_counter()
     domain = swimmer.domain
     default = swimmer.default_resolution if swimmer.hydrodynamics == "coupled" else (0, 0.0)
-    _progress(
+    progress(
         f"{swimmer.hydrodynamics}: valid shapes ±{domain.valid:.4f} rad (clearance ≥ "
         f"{domain.clearance_valid:.3g} L), grid domain ±{domain.grid:.4f} rad (clearance ≥ "
         f"{domain.clearance_grid:.3g} L); {default[0]} nodes per ellipse (A, ∂A to "
@@ -122,10 +118,13 @@ def build(params: dict[str, Any], points: int, workers: int | None = None) -> di
             for f in futures:
                 results[futures[f]] = f.result()
                 done += len(chunks[futures[f]])
-                _progress(f"{swimmer.hydrodynamics}: {done}/{all1.size} shapes solved")
+                progress(f"{swimmer.hydrodynamics}: {done}/{all1.size} shapes solved")
     finally:
         for k, v in saved.items():
-            os.environ.pop(k) if v is None else os.environ.__setitem__(k, v)
+            if v is None:
+                os.environ.pop(k)
+            else:
+                os.environ[k] = v
     geometry, omega, nodes, acc = (np.concatenate([r[i] for r in results]) for i in range(4))
     elapsed = time.perf_counter() - t1
     n = len(axis)
@@ -156,7 +155,7 @@ def build(params: dict[str, Any], points: int, workers: int | None = None) -> di
         "interpolation_error": errors,
         "check_shapes": CHECK_SHAPES,
     }  # timings and worker counts only in the log: the file is the same bytes on any machine
-    _progress(
+    progress(
         f"{swimmer.hydrodynamics}: {all1.size} shapes in {elapsed:.1f} s on {workers} workers "
         f"({elapsed * workers / all1.size * 1e3:.1f} ms per shape per worker); "
         f"interpolation error at {CHECK_SHAPES} random shapes: "
@@ -209,6 +208,11 @@ class TabulatedSwimmer(ConnectionFromGeometry):
 
     def geometry(self, alpha1, alpha2) -> Geometry:
         return _unflatten(self._interpolate(self._geometry, alpha1, alpha2))
+
+    def connection_at_nodes(self) -> np.ndarray:
+        """A at the table's nodes, (n, n, 3, 2) indexed [i2, i1] as ``axis``."""
+        n = len(self.axis)
+        return self._geometry[..., :6].reshape(n, n, 3, 2)
 
     def omega(self, alpha1, alpha2) -> np.ndarray:
         v = self._interpolate(self._omega, alpha1, alpha2)

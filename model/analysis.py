@@ -1,16 +1,17 @@
 """Pipeline steps of the model stage: each reads its inputs and writes one results file
-(formats and their readers and writers: :mod:`.formats`)."""
+(formats and their readers and writers: :mod:`.formats`). ``numeric`` is the model's
+connection (:func:`.connection.connection`; default: the closed form of the regime)."""
 
 import csv
 import io
 import json
-import sys
 import time
 from pathlib import Path
 
 import numpy as np
 
 from swimgeom.derivation.parameters import resolve
+from swimgeom.files.progress import progress
 from swimgeom.files.write import json_text, write_atomic, write_json
 
 from . import estimates, gait, purcell, se2, strokes
@@ -20,18 +21,14 @@ from .fields import Grid, original
 from .formats import SWEEP_COLUMNS, save_npz
 
 
-def progress(message: str) -> None:
-    print(f"[swimgeom] {message}", file=sys.stderr, flush=True)
-
-
 def swimmer_length(regime: str, params: dict) -> float:
     return float(resolve(regime, **params)["length"])
 
 
 def run_optimize(
-    regime: str, params: dict, grid: Grid, out: Path, table: Path | None = None
+    regime: str, params: dict, grid: Grid, out: Path, numeric=None
 ) -> OptimizedCoordinates:
-    numeric = connection(regime, params, table)
+    numeric = connection(regime, params) if numeric is None else numeric
     t0 = time.perf_counter()
     oc = optimize(numeric, grid)
     elapsed = time.perf_counter() - t0
@@ -74,9 +71,9 @@ def run_fields(
     coords: OptimizedCoordinates,
     points: int,
     out: Path,
-    table: Path | None = None,
+    numeric=None,
 ) -> None:
-    numeric = connection(regime, params, table)
+    numeric = connection(regime, params) if numeric is None else numeric
     grid = Grid(points, coords.grid.half_width)
     a1, a2 = grid.mesh()
     orig = original(numeric, a1, a2)
@@ -102,7 +99,7 @@ def run_shapes(
     coords: OptimizedCoordinates,
     shapes,
     out: Path,
-    table: Path | None = None,
+    numeric=None,
 ) -> None:
     """Link end points at given shapes, in the middle-link frame and in the optimized frame.
 
@@ -111,7 +108,7 @@ def run_shapes(
     link, tail first.
     The optimized view places the optimized frame at the origin with θ = 0.
     """
-    numeric = connection(regime, params, table)
+    numeric = connection(regime, params) if numeric is None else numeric
     half = swimmer_length(regime, params) / 6
     items = []
     for a1, a2 in shapes:
@@ -201,12 +198,12 @@ def run_sweep(
     tol: float,
     out: Path,
     summary_out: Path,
-    table: Path | None = None,
+    numeric=None,
     beyond_grid: tuple[float, ...] = (),
 ) -> list[dict]:
     """The sweep; ``beyond_grid``: configured amplitudes left out because they leave the
     model's grid (recorded in the summary)."""
-    numeric = connection(regime, params, table)
+    numeric = connection(regime, params) if numeric is None else numeric
     length = swimmer_length(regime, params)
     rows = []
     t0 = time.perf_counter()
@@ -256,7 +253,7 @@ def run_optimal_strokes(
     joint_limit: float,
     tol: float,
     out: Path,
-    table: Path | None = None,
+    numeric=None,
 ) -> dict:
     """Optimal strokes for the objectives of ``optimal`` and the best circle / Purcell square."""
     from . import optimal
@@ -268,7 +265,7 @@ def run_optimal_strokes(
             f"joint limit {joint_limit!r} must be in (0, {coords.grid.half_width:g}] "
             "(the coordinate grid)"
         )
-    numeric = connection(regime, params, table)
+    numeric = connection(regime, params) if numeric is None else numeric
     c_tow = optimal.towing_coefficient(numeric)
     t0 = time.perf_counter()
     table = optimal.height_table(numeric, coords)

@@ -72,11 +72,11 @@ def _optimization_grid(points: int, half_width: float) -> Grid:
 
 
 def _params_and_coordinates(args, *outputs: str):
-    """Validated parameters and the optimized coordinates made for them (--coordinates), with
-    the --table checked too."""
+    """Validated parameters, the optimized coordinates made for them (--coordinates) and the
+    --table connection (None for the closed forms), all checked before any work."""
     params = _params(args, *outputs)
-    _table(args, params)
-    return params, formats.load_coordinates(Path(args.coordinates), args.regime, params)
+    numeric = _table(args, params)
+    return params, formats.load_coordinates(Path(args.coordinates), args.regime, params), numeric
 
 
 def _table(args, params: dict):
@@ -98,21 +98,21 @@ def optimize_cmd(args) -> int:
             "(shapes beyond it bring the links closer than the table was made for)"
         )
     grid = _optimization_grid(args.points, width)
-    analysis.run_optimize(args.regime, params, grid, Path(args.out), args.table)
+    analysis.run_optimize(args.regime, params, grid, Path(args.out), table)
     return 0
 
 
 def fields_cmd(args) -> int:
-    params, coords = _params_and_coordinates(args, args.out)
+    params, coords, numeric = _params_and_coordinates(args, args.out)
     Grid(args.points, coords.grid.half_width)  # validated before any work
-    analysis.run_fields(args.regime, params, coords, args.points, Path(args.out), args.table)
+    analysis.run_fields(args.regime, params, coords, args.points, Path(args.out), numeric)
     return 0
 
 
 def sweep_cmd(args) -> int:
     amplitudes(args.amplitudes)
     check_tolerance(args.tolerance, "--tolerance")
-    params, coords = _params_and_coordinates(args, args.out, args.summary)
+    params, coords, numeric = _params_and_coordinates(args, args.out, args.summary)
     w = coords.grid.half_width
     amps = amplitudes(args.amplitudes)
     beyond = tuple(float(a) for a in amps if a > w)
@@ -133,22 +133,22 @@ def sweep_cmd(args) -> int:
         args.tolerance,
         Path(args.out),
         Path(args.summary),
-        args.table,
+        numeric,
         beyond if args.within_grid else (),
     )
     return 0
 
 
 def shapes_cmd(args) -> int:
-    params, coords = _params_and_coordinates(args, args.out)
+    params, coords, numeric = _params_and_coordinates(args, args.out)
     pairs = [shape_pair(item, coords.grid.half_width) for item in args.shape]
-    analysis.run_shapes(args.regime, params, coords, pairs, Path(args.out), args.table)
+    analysis.run_shapes(args.regime, params, coords, pairs, Path(args.out), numeric)
     return 0
 
 
 def strokes_cmd(args) -> int:
     check_tolerance(args.tolerance, "--tolerance")
-    params, coords = _params_and_coordinates(args, args.out)
+    params, coords, numeric = _params_and_coordinates(args, args.out)
     limit = args.joint_limit
     if args.within_grid and limit > coords.grid.half_width:
         limit = coords.grid.half_width
@@ -164,7 +164,7 @@ def strokes_cmd(args) -> int:
         limit,
         args.tolerance,
         Path(args.out),
-        args.table,
+        numeric,
     )
     return 0
 

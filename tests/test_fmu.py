@@ -58,8 +58,8 @@ def built(tmp_path_factory):
     for name, (regime, params) in zip(names, fmu_build.TABLE_CASES, strict=True):
         path = root / f"{name}.npz"
         if "hydrodynamics" in params:
-            grid = Grid(31, load_table(table, params).half_width)
-            analysis.run_optimize(regime, params, grid, path, table)
+            tabulated = load_table(table, params)
+            analysis.run_optimize(regime, params, Grid(31, tabulated.half_width), path, tabulated)
         else:
             analysis.run_optimize(regime, params, Grid(31), path)
         coords.append(path)

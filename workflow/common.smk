@@ -36,14 +36,10 @@ def case_regime(wildcards):
     return CASES[wildcards.case][0]
 
 
-def case_flags(wildcards):
-    """--param NAME=VALUE for every configured parameter of a case, and --table for the
-    tabulated (coupled) cases."""
+def case_params(wildcards):
+    """--param NAME=VALUE for every configured parameter of a case."""
     params = CASES[wildcards.case][1]
-    flags = " ".join(f"--param {k}={v}" for k, v in sorted(params.items()))
-    if wildcards.case in COUPLED:
-        flags += f" --table results/{wildcards.case}/connection_table.npz"
-    return flags
+    return " ".join(f"--param {k}={v}" for k, v in sorted(params.items()))
 
 
 def case_table(wildcards):
@@ -51,6 +47,13 @@ def case_table(wildcards):
     if wildcards.case in COUPLED:
         return [f"results/{wildcards.case}/connection_table.npz"]
     return []
+
+
+def case_flags(wildcards):
+    """The model steps' flags: the case's parameters, and --table for the coupled cases."""
+    return " ".join(
+        [case_params(wildcards), *(f"--table {t}" for t in case_table(wildcards))]
+    )
 
 
 # The Python files each step's code imports: inputs of the rules that run them, so a code

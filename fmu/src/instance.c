@@ -112,22 +112,18 @@ int instance_exit_initialization(Instance *c)
     if (swimmer_validate(&c->data, model_logger, c) != 0) return instance_fail(c);
     if (swimmer_check_gait_work(&c->data, c->data.time, 0.0, model_logger, c) != 0) return instance_fail(c);
     if (!swimmer_coupled_design_matches(&c->data)) {
+        warned = 1;
         instance_message(c, STATUS_WARNING,
                          "x, y, theta, xi_* and the optimized frame are NaN: this FMU's coupled connection "
                          "(regime 3) is tabulated for aspect_ratio = %g and joint_gap = %g, not %g and %g; "
                          "rebuild the FMU with the pipeline for that design",
                          COUPLED_ASPECT_RATIO, COUPLED_JOINT_GAP, c->data.aspect_ratio, c->data.joint_gap);
-        swimmer_initialize(&c->data, c->data.time);
-        c->data.state[2] = c->data.state[3] = c->data.state[4] = NAN;
-        c->state = c->model_exchange ? EventMode : StepComplete;
-        return 1;
-    }
-    warned = !swimmer_frame_table_matches(&c->data, &name, &value, &table);
-    if (warned)
+    } else if ((warned = !swimmer_frame_table_matches(&c->data, &name, &value, &table))) {
         instance_message(c, STATUS_WARNING,
                          "x_opt, y_opt, theta_opt are NaN: this FMU's optimized-frame table is for %s = %g, "
                          "not %g; rebuild the FMU with the pipeline for that value",
                          name, table, value);
+    }
     swimmer_initialize(&c->data, c->data.time);
     c->state = c->model_exchange ? EventMode : StepComplete;
     return warned; /* a logged warning is reported as a warning status */

@@ -191,7 +191,7 @@ static int connection(const SwimmerData *d, const double r[2], double A[6], Trig
     double s1, c1, s2, c2;
     int status, i;
     if (d->regime == 3) {
-        status = swimmer_coupled_design_matches(d) ? coupled_table_eval(r[0], r[1], A) : -1;
+        status = coupled_table_eval(r[0], r[1], A); /* callers check the design first */
     } else {
         trig(cache, 0, r[0], &s1, &c1);
         trig(cache, 1, r[1], &s2, &c2);
@@ -251,6 +251,7 @@ void swimmer_initialize(SwimmerData *d, double start_time)
     d->state[3] = d->y_start;
     d->state[4] = d->theta_start;
     set_gait_shape(d, start_time, d->state); /* built-in gaits are functions of the FMU time */
+    if (!swimmer_coupled_design_matches(d)) d->state[2] = d->state[3] = d->state[4] = NAN;
 }
 
 /* Body velocity at time tau of a piece that starts at (t0, y0): built-in gaits are functions of

@@ -46,7 +46,8 @@ void swimmer_defaults(SwimmerData *d);
 int swimmer_validate(const SwimmerData *d, swimmer_logger log, void *env);
 /* The connection's parameter-only coefficients for the current (validated) parameters. */
 void swimmer_prepare(SwimmerData *d);
-/* Coefficients prepared, initial state from the start parameters (or the built-in gait). */
+/* Coefficients prepared, initial state from the start parameters (or the built-in gait); the
+ * pose is NaN for a regime-3 design the table does not hold. */
 void swimmer_initialize(SwimmerData *d, double start_time);
 /* Advance to time + h, landing exactly on it. On error (non-finite input, singular shape,
  * step-size underflow) logs, leaves d unchanged and returns -1. */
