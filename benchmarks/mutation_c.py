@@ -5,22 +5,30 @@ Each mutant changes one thing in code (never in comments or strings): a numeric 
 (0 ↔ 1, otherwise ×2 — so π/8 becomes π/16 and a tolerance bound moves), or an operator
 (+ ↔ −, * ↔ /, < ↔ <=, > ↔ >=, == ↔ !=, && ↔ ||). The FMU tests build the FMU from fmu/src
 themselves, so a mutant is killed when the selected tests fail (or time out) with it. The file
-is restored after every mutant, also on Ctrl-C.
+is restored after every mutant, also on Ctrl-C. The tests' Python-made inputs (optimized
+coordinates, connection tables) do not depend on swimmer.c: they are made once per run, in a
+folder named by $SWIMGEOM_FMU_TEST_INPUTS, and with ccache installed (Debian: /usr/lib/ccache)
+only swimmer.c is compiled again. --shard K/N runs every N-th mutant from the K-th, so N clones
+of the repository can share the work (each mutates its own swimmer.c).
 
-    uv run python benchmarks/mutation_c.py [--sample N] [--seed S] [--tests PYTEST_K]
+    uv run python benchmarks/mutation_c.py [--sample N] [--seed S] [--shard K/N] [--tests PYTEST_K]
 """
 
 import argparse
+import os
 import random
 import re
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 SOURCE = ROOT / "fmu" / "src" / "swimmer.c"
 DEFAULT_TESTS = "not sanitizers and not leak and not wine and not rebuild and not identical_bytes"
+CCACHE = Path("/usr/lib/ccache")  # the compilers' names, run through ccache
+PATH = os.pathsep.join([str(CCACHE)] * CCACHE.is_dir() + [os.environ.get("PATH", "")])
 _TOKEN = re.compile(
     r"(?P<keep>->|\+\+|--|\w+\[)"  # member access, increments: not mutated
     r"|(?P<number>(?<![\w.])\d+\.?\d*(?:e[-+]?\d+)?(?![\w.]))"
@@ -75,11 +83,18 @@ def mutants(text: str) -> list[tuple[int, int, str, str]]:
     return out
 
 
-def killed(tests: str, timeout: float) -> tuple[bool, str]:
-    command = [sys.executable, "-m", "pytest", "-x", "-q", "-p", "no:cacheprovider"]
+def killed(tests: str, timeout: float, inputs: Path) -> tuple[bool, str]:
+    command = [sys.executable, "-m", "pytest", "-x", "-q"]  # pytest's cache: warm derivations
     command += ["tests/test_fmu.py", "-k", tests]
     try:
-        out = subprocess.run(command, cwd=ROOT, capture_output=True, text=True, timeout=timeout)
+        out = subprocess.run(
+            command,
+            cwd=ROOT,
+            capture_output=True,
+            text=True,
+            timeout=timeout,
+            env={**os.environ, "PATH": PATH, "SWIMGEOM_FMU_TEST_INPUTS": str(inputs)},
+        )
     except subprocess.TimeoutExpired:
         return True, "timeout"
     return out.returncode != 0, (out.stdout.strip().splitlines() or ["?"])[-1]
@@ -89,26 +104,43 @@ def main() -> None:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     p.add_argument("--sample", type=int, default=0, help="random mutants to run (0: all)")
     p.add_argument("--seed", type=int, default=1)
+    p.add_argument("--shard", default="1/1", help="K/N: every N-th mutant, from the K-th")
     p.add_argument("--tests", default=DEFAULT_TESTS, help="pytest -k expression")
-    p.add_argument("--timeout", type=float, default=600.0, help="seconds per mutant")
+    p.add_argument(
+        "--timeout", type=float, help="seconds per mutant (default: 4 × the unmutated run's)"
+    )
     args = p.parse_args()
+    k, _, n = args.shard.partition("/")
+    if not (k.isdigit() and n.isdigit() and 1 <= int(k) <= int(n)):
+        p.error(f"--shard {args.shard!r}: expected K/N with 1 <= K <= N")
     original = SOURCE.read_text()
     todo = mutants(original)
     if args.sample:
         todo = sorted(random.Random(args.seed).sample(todo, min(args.sample, len(todo))))
+    todo = todo[int(k) - 1 :: int(n)]
     print(f"{len(mutants(original))} mutants in {SOURCE.relative_to(ROOT)}; running {len(todo)}")
+    print(f"compilers through ccache: {'yes' if CCACHE.is_dir() else 'no (not installed)'}")
     survivors, t0 = [], time.perf_counter()
-    try:
-        for i, (a, b, old, new) in enumerate(todo, 1):
-            SOURCE.write_text(original[:a] + new + original[b:])
-            line = original.count("\n", 0, a) + 1
-            dead, summary = killed(args.tests, args.timeout)
-            where = f"line {line}: {old!r} → {new!r}"
-            print(f"[{i}/{len(todo)}] {'killed ' if dead else 'SURVIVED'} {where} ({summary})")
-            if not dead:
-                survivors.append(where + ": " + original.splitlines()[line - 1].strip())
-    finally:
-        SOURCE.write_text(original)
+    with tempfile.TemporaryDirectory() as inputs:
+        for run in ("making the inputs", "timed"):  # the second run reuses the inputs
+            start = time.perf_counter()
+            failed, summary = killed(args.tests, args.timeout or 3600.0, Path(inputs))
+            if failed:
+                sys.exit(f"the unmutated tests fail ({summary}): nothing to compare")
+            print(f"unmutated, {run}: {summary}")
+        timeout = args.timeout or 4 * (time.perf_counter() - start)
+        print(f"timeout per mutant: {timeout:.0f} s")
+        try:
+            for i, (a, b, old, new) in enumerate(todo, 1):
+                SOURCE.write_text(original[:a] + new + original[b:])
+                line = original.count("\n", 0, a) + 1
+                dead, summary = killed(args.tests, timeout, Path(inputs))
+                where = f"line {line}: {old!r} → {new!r}"
+                print(f"[{i}/{len(todo)}] {'killed ' if dead else 'SURVIVED'} {where} ({summary})")
+                if not dead:
+                    survivors.append(where + ": " + original.splitlines()[line - 1].strip())
+        finally:
+            SOURCE.write_text(original)
     elapsed = time.perf_counter() - t0
     print(f"\n{len(todo) - len(survivors)} of {len(todo)} killed in {elapsed:.0f} s")
     for s in survivors:

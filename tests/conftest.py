@@ -15,11 +15,17 @@ def require(tool: str) -> str:
 
 
 @pytest.fixture(scope="session", autouse=True)
-def derivation_cache(tmp_path_factory):
-    """Each test session derives into its own cache folder (never the user's results/)."""
-    import os
-
-    path = tmp_path_factory.mktemp("derivation-cache")
+def derivation_cache(request, tmp_path_factory):
+    """The session's derivation cache, never the user's results/: a folder in pytest's cache
+    (.pytest_cache), so a later run reuses its derivations (entries are keyed by the derivation's
+    sources and SymPy's version, so a stale one is never read; `--cache-clear` empties it), or a
+    fresh folder when pytest's cache is off (`-p no:cacheprovider`: .ci/run's runs on the newer
+    Pythons derive from scratch that way)."""
+    cache = getattr(request.config, "cache", None)
+    if cache is not None:
+        path = cache.mkdir("swimgeom-derivation")
+    else:
+        path = tmp_path_factory.mktemp("derivation-cache")
     old = os.environ.get("SWIMGEOM_CACHE")
     os.environ["SWIMGEOM_CACHE"] = str(path)
     yield path

@@ -17,11 +17,9 @@ def test_cache_hit_is_fast_and_keyed(derivation_cache):
     t = time.perf_counter()
     derive("low_re")
     assert time.perf_counter() - t < 2.0  # generous: the benchmark reports the real figure
-    files = [f for f in derivation_cache.glob("low_re-rft-*.json") if "-numpy-" not in f.name]
-    assert len(files) == 1
-    assert cache.key({"regime": "low_re", "drag_model": "rft"}) != cache.key(
-        {"regime": "low_re", "drag_model": "kinematic_snake"}
-    )
+    key = cache.key({"regime": "low_re", "drag_model": "rft"})
+    assert (derivation_cache / f"low_re-rft-{key}.json").is_file()
+    assert key != cache.key({"regime": "low_re", "drag_model": "kinematic_snake"})
 
 
 def test_numeric_model_needs_no_sympy_once_cached(derivation_cache):

@@ -4,6 +4,7 @@ import hashlib
 import json
 import os
 import pickle
+import shutil
 import subprocess
 import sys
 import textwrap
@@ -68,6 +69,7 @@ def legacy_key(inputs: dict) -> str:
     return hashlib.sha256(blob.encode()).hexdigest()[:20]
 
 
+@pytest.mark.slow  # a cold derivation in a fresh process
 def test_planted_pickles_are_never_loaded(tmp_path):
     """The old attack: a pickle under a predictable name ran on `swimgeom inspect`."""
     folder = tmp_path / "cache"
@@ -112,8 +114,11 @@ def test_planted_generated_code_does_not_run(tmp_path, monkeypatch, capsys):
     ids=["garbage", "int", "fields-missing", "payload-int", "unknown-node", "other-key"],
 )
 def test_bad_entries_heal(tmp_path, monkeypatch, capsys, content):
-    monkeypatch.setenv("SWIMGEOM_CACHE", str(tmp_path))
     d = derive("low_re")
+    shutil.copy(entry(LOW, "low_re-rft"), tmp_path)  # a valid entry, from the session's cache
+    monkeypatch.setenv("SWIMGEOM_CACHE", str(tmp_path))
+    assert derive("low_re").local_connection == d.local_connection
+    assert "ignoring" not in capsys.readouterr().err
     path = entry(LOW, "low_re-rft")
     path.write_bytes(content)
     again = derive("low_re")
@@ -123,6 +128,7 @@ def test_bad_entries_heal(tmp_path, monkeypatch, capsys, content):
     assert "ignoring" not in capsys.readouterr().err
 
 
+@pytest.mark.slow  # a cold derivation in a fresh process
 def test_fifo_and_symlink_entries_neither_hang_nor_redirect(tmp_path, monkeypatch):
     monkeypatch.setenv("SWIMGEOM_CACHE", str(tmp_path))
     victim = tmp_path / "victim.txt"
@@ -135,6 +141,7 @@ def test_fifo_and_symlink_entries_neither_hang_nor_redirect(tmp_path, monkeypatc
     assert not entry(LOW_NUMPY, "low_re-rft-numpy").is_symlink()
 
 
+@pytest.mark.slow  # a cold derivation in a fresh process
 @pytest.mark.parametrize("kind", ["file", "under-file"])
 def test_unusable_cache_warns_once_and_computes(tmp_path, kind):
     blocker = tmp_path / "a-file"
@@ -146,6 +153,7 @@ def test_unusable_cache_warns_once_and_computes(tmp_path, kind):
     assert out.stderr.count("is not usable") == 1 and "going on without caching" in out.stderr
 
 
+@pytest.mark.slow  # a cold derivation in a fresh process
 def test_empty_cache_variable_means_the_default(tmp_path):
     out = run_inspect("", cwd=tmp_path)
     assert out.returncode == 0, out.stderr
@@ -153,7 +161,9 @@ def test_empty_cache_variable_means_the_default(tmp_path):
     assert [p.name for p in tmp_path.iterdir()] == ["results"]
 
 
-@pytest.mark.parametrize("regime", ["low_re", "high_re"])
+@pytest.mark.parametrize(
+    "regime", ["low_re", pytest.param("high_re", marks=pytest.mark.slow)]  # high Re: 10 s
+)
 def test_serial_round_trip_is_exact(regime):
     d = derive(regime)
     for obj in (*d.link_poses, *d.link_jacobians, *d.link_tensors, *d.closed_form.pieces()):
@@ -237,7 +247,6 @@ def test_generated_code_runs_without_builtins():
 def test_entries_are_keyed_by_sympy_version_and_source(tmp_path, monkeypatch):
     """A new SymPy or an edited derivation source gives a new key: the old entry is not read,
     the derivation runs again and is stored under the new key."""
-    import shutil
 
     monkeypatch.setenv("SWIMGEOM_CACHE", str(tmp_path / "cache"))
     derive("low_re")

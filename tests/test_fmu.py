@@ -30,33 +30,45 @@ DRIVER = Path(__file__).parent / "c" / "fmi2_driver.c"
 HEADERS = fmu_build.HEADERS
 
 
-@pytest.fixture(scope="module")
-def built(tmp_path_factory):
-    root = tmp_path_factory.mktemp("fmu")
+def fmu_inputs(root: Path) -> tuple[Path, list[Path], list[Path]]:
+    """Generated C, optimized-coordinate tables and small coupled connection tables (regimes
+    3, 4) as the workflow's steps make them, written under `root`. The C mutation run
+    (benchmarks/mutation_c.py) names one fresh folder in $SWIMGEOM_FMU_TEST_INPUTS for all its
+    mutants, which change only fmu/src: the inputs are made once there and reused."""
+    shared = os.environ.get("SWIMGEOM_FMU_TEST_INPUTS")
+    if shared and (Path(shared) / "complete").is_file():
+        root = Path(shared)
+        return root / "codegen", sorted(root.glob("coords_*.npz")), sorted(root.glob("table_*.npz"))
+    root = Path(shared) if shared else root
     codegen = root / "codegen"
-    codegen.mkdir()
+    codegen.mkdir(parents=True, exist_ok=True)
     for regime in ("low_re", "high_re"):
         d = derive(regime)
         header, source = generate_c(d)
         (codegen / f"{c_prefix(d)}.h").write_text(header)
         (codegen / f"{c_prefix(d)}.c").write_text(source)
-    # small coupled connection tables (regimes 3, 4), as the workflow's table step makes
     tables = {}
     for case, points in zip(fmu_build.COUPLED_REGIMES.values(), (11, 9), strict=True):
         regime, params = fmu_build.TABLE_CASES[case]
-        tables[case] = root / f"connection_table_{regime}.npz"
+        tables[case] = root / f"table_{case}_{regime}.npz"
         formats.save_npz(tables[case], **build_table(regime, params, points, workers=1))
     coords = []
-    names = ("low", "high", "pf", "coupled", "coupled_low")
-    for k, (name, (regime, params)) in enumerate(zip(names, fmu_build.TABLE_CASES, strict=True)):
-        path = root / f"{name}.npz"
+    for k, (regime, params) in enumerate(fmu_build.TABLE_CASES):
+        path = root / f"coords_{k}.npz"
         if "hydrodynamics" in params:
             tabulated = load_table(tables[k], regime, params)
             analysis.run_optimize(regime, params, Grid(31, tabulated.half_width), path, tabulated)
         else:
             analysis.run_optimize(regime, params, Grid(31), path)
         coords.append(path)
-    tables = list(tables.values())
+    (root / "complete").touch()
+    return codegen, coords, list(tables.values())
+
+
+@pytest.fixture(scope="module")
+def built(tmp_path_factory):
+    root = tmp_path_factory.mktemp("fmu")
+    codegen, coords, tables = fmu_inputs(root)
     fmi2, fmi3 = fmu_build.build(codegen, coords, tables, root / "out")
     guid = re.search(
         r'guid="([^"]+)"', zipfile.ZipFile(fmi2).read("modelDescription.xml").decode()

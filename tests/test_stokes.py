@@ -144,6 +144,7 @@ def test_reflection_symmetries(coupled):
         np.testing.assert_allclose(swapped, xi * [-1, 1, -1], atol=1e-11)
 
 
+@pytest.mark.slow  # many Stokes solves
 def test_scallop_theorem():
     """A reciprocal stroke (out and back along a line) gives no net motion, on the solver."""
     from swimgeom.model import gait, strokes

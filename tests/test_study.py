@@ -81,6 +81,7 @@ def test_optimum_of_a_known_curve():
     assert study.optimum(x, np.exp(u)) is None  # maximum at the end: no bracket
 
 
+@pytest.mark.slow  # a whole point: sweep, two stroke optimizations
 def test_a_point_against_independent_evaluations():
     """Equal links reproduce the paper's Purcell peak; the reported peak is where dΔx/da
     vanishes and beats its neighbours; the maximum-displacement stroke stays in the limit."""
@@ -106,6 +107,7 @@ def _point(tmp_path: Path, link_ratio: float) -> Path:
     return out
 
 
+@pytest.mark.slow  # three points, twice
 def test_table_is_deterministic_and_refuses_foreign_points(tmp_path):
     points = [_point(tmp_path, v) for v in (0.5, 0.8, 1.0, 1.5, 2.0)]
     table, meta = tmp_path / "t.csv", tmp_path / "t.json"
