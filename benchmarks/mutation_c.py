@@ -5,11 +5,12 @@ Each mutant changes one thing in code (never in comments or strings): a numeric 
 (0 ↔ 1, otherwise ×2 — so π/8 becomes π/16 and a tolerance bound moves), or an operator
 (+ ↔ −, * ↔ /, < ↔ <=, > ↔ >=, == ↔ !=, && ↔ ||). The FMU tests build the FMU from fmu/src
 themselves, so a mutant is killed when the selected tests fail (or time out) with it. The file
-is restored after every mutant, also on Ctrl-C. The tests' Python-made inputs (optimized
-coordinates, connection tables) do not depend on swimmer.c: they are made once per run, in a
-folder named by $SWIMGEOM_FMU_TEST_INPUTS, and with ccache installed (Debian: /usr/lib/ccache)
-only swimmer.c is compiled again. --shard K/N runs every N-th mutant from the K-th, so N clones
-of the repository can share the work (each mutates its own swimmer.c).
+is restored after every mutant, also on Ctrl-C or SIGTERM. The tests' Python-made inputs
+(optimized coordinates, connection tables) do not depend on swimmer.c: they are made once per
+run, in a folder named by $SWIMGEOM_FMU_TEST_INPUTS, and with ccache installed
+(Debian: /usr/lib/ccache) only swimmer.c is compiled again. --shard K/N runs every N-th
+mutant from the K-th, so N clones of the repository can share the work (each mutates its own
+swimmer.c).
 
     uv run python benchmarks/mutation_c.py [--sample N] [--seed S] [--shard K/N] [--tests PYTEST_K]
 """
@@ -18,6 +19,7 @@ import argparse
 import os
 import random
 import re
+import signal
 import subprocess
 import sys
 import tempfile
@@ -110,6 +112,7 @@ def main() -> None:
         "--timeout", type=float, help="seconds per mutant (default: 4 × the unmutated run's)"
     )
     args = p.parse_args()
+    signal.signal(signal.SIGTERM, lambda *_: sys.exit("terminated"))  # runs the finally below
     k, _, n = args.shard.partition("/")
     if not (k.isdigit() and n.isdigit() and 1 <= int(k) <= int(n)):
         p.error(f"--shard {args.shard!r}: expected K/N with 1 <= K <= N")

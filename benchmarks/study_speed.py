@@ -66,7 +66,7 @@ def optimum_accuracy() -> None:
     for name, group in (
         ("purcell_peak_dx", "purcell"),
         ("efficient_stroke_d_over_s", "efficient_stroke"),
-        ("max_displacement_dx", "max_displacement_stroke"),
+        ("max_displacement_distance", "max_displacement_stroke"),
     ):
         f = quantity(name, group)
         samples = [f(np.log(x)) for x in ratios]

@@ -37,7 +37,8 @@ for ax, (name, title) in zip(axes, titles.items(), strict=True):
             s[:, 1],
             color="k" if coupled else color,
             lw=2 if coupled else 1.3,
-            label=f"{label(d['parameters'])}: {100 * o['hull_deficit']:.2f} % of hull uncovered",
+            label=f"{label(d['parameters'])}: {100 * o['hull_deficit']:.2f} % of hull uncovered"
+            + (", crossed" if o["crossed"] else ""),
         )
     shape_axes(ax, w, title.format(limit=data[0]["joint_limit"]))
     ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.14))

@@ -40,7 +40,7 @@ for ax in axes:
             ls=ls,
             lw=2,
             label=f"{label}: d/S = {o['efficiency']:.4f}"
-            + (" (pinched)" if o["pinched"] else " (convex)"),
+            + (" (crossed)" if o["crossed"] else " (pinched)" if o["pinched"] else " (convex)"),
         )
         ax.annotate("", xy=s[8], xytext=s[0], arrowprops={"arrowstyle": "-|>", "color": color})
     lim = opt["joint_limit"]

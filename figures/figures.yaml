@@ -59,7 +59,7 @@
   caption: '(a) The isolated spheroid''s exact drag ratio (transverse/axial) and rotational drag relative to RFT''s (transverse drag × a²/3) against its aspect ratio, with the RFT values; (b) the Purcell sweep''s peak displacement, decoupled and coupled spheroids, against the aspect ratio, with the paper''s RFT peak (beyond the paper).'
 - name: fig17_stroke_shapes
   title: 'What pinches a low-Re stroke: drag models and objectives.'
-  caption: '(a) The speed-optimal strokes (maximum d/S) of the paper''s RFT model at several drag ratios and of the decoupled and coupled spheroids in Stokes flow; (b) the strokes of largest displacement within the joint limit of the same models. The hull deficit is the share of a loop''s convex hull that it leaves uncovered: 0 for a convex loop (beyond the paper).'
+  caption: '(a) The speed-optimal strokes (maximum d/S) of the paper''s RFT model at several drag ratios and of the decoupled and coupled spheroids in Stokes flow; (b) the strokes of largest displacement within the joint limit of the same models. The hull deficit is the share of a loop''s convex hull that it leaves uncovered: 0 for a convex loop. A crossed stroke encloses shapes in both senses, like a figure eight (beyond the paper).'
 - name: fig18_design_study
   script: study_maps
   title: 'Design study: link-length ratio and drag ratio.'

@@ -22,7 +22,7 @@ others = [k for k in params if k != along]
 LABELS = {
     "purcell_peak_dx": "Purcell peak Δx (L)",
     "efficient_stroke_d_over_s": "most efficient stroke d/S",
-    "max_displacement_dx": "max-Δx stroke within the joint limit (L)",
+    "max_displacement_distance": "max-Δx stroke within the joint limit: d (L)",
 }
 shown = [q for q in LABELS if q in columns]
 

@@ -27,7 +27,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from scipy.interpolate import RectBivariateSpline
-from scipy.optimize import basinhopping, minimize, minimize_scalar
+from scipy.optimize import minimize, minimize_scalar
 
 from . import gait, strokes
 from .coordinates import OptimizedCoordinates
@@ -94,18 +94,25 @@ class StrokeObjective:
         self.phi, self.dphi = fourier_basis(order, self.t)
         self.evaluations = 0
 
-    def evaluate(self, p: np.ndarray):
-        """(Δx_est, S, ∂Δx/∂p, ∂S/∂p) with p flattened (2·order + 1, 2)."""
+    def displacement(self, p: np.ndarray):
+        """(Δx_est, ∂Δx/∂p) with p flattened (2·order + 1, 2)."""
         self.evaluations += 1
         c = p.reshape(-1, 2)
         r, v = self.phi @ c, self.dphi @ c
         w = 1.0 / N_T
         P = self.table.primitive.ev(r[:, 0], r[:, 1])
         f = self.table.primitive.ev(r[:, 0], r[:, 1], dx=1)  # = DA'_x, consistent with P
-        dx_est = w * np.sum(P * v[:, 1])
         g_dx = np.zeros_like(c)
         g_dx[:, 0] = w * self.phi.T @ (f * v[:, 1])
         g_dx[:, 1] = -w * self.phi.T @ (f * v[:, 0])
+        return w * np.sum(P * v[:, 1]), g_dx.ravel()
+
+    def evaluate(self, p: np.ndarray):
+        """(Δx_est, S, ∂Δx/∂p, ∂S/∂p) with p flattened (2·order + 1, 2)."""
+        dx_est, g_dx = self.displacement(p)
+        c = p.reshape(-1, 2)
+        r, v = self.phi @ c, self.dphi @ c
+        w = 1.0 / N_T
         geo = self.numeric.geometry(r[:, 0], r[:, 1])
         mv = np.einsum("nij,nj->ni", geo.M, v)
         q = np.maximum(np.einsum("ni,ni->n", v, mv), 1e-300)
@@ -113,7 +120,7 @@ class StrokeObjective:
         s = w * np.sum(speed)
         dm = np.einsum("nci,ni->nc", np.einsum("ncij,nj->nci", geo.dM, v), v)  # ṙᵀ ∂_c M ṙ
         g_s = w * (self.dphi.T @ (mv / speed[:, None]) + 0.5 * self.phi.T @ (dm / speed[:, None]))
-        return dx_est, s, g_dx.ravel(), g_s.ravel()
+        return dx_est, s, g_dx, g_s.ravel()
 
     def joint_limit(self, bound: float):
         """Linear constraints bound ∓ r(t_k) ≥ 0 at every other time node, as an SLSQP dict.
@@ -173,18 +180,18 @@ def optimize_stroke(
     bound: float,
     scale: float,
     max_iter: int = 200,
-    hops: int = 0,
 ) -> dict:
-    """Best single-loop stroke over all starts. kind: 'efficiency' (max Δx/S) or 'displacement'
-    (max Δx). With ``hops`` > 0, a monotonic basin hopping (scipy, seeded) continues from the
-    best start. ``candidates`` lists every distinct feasible local optimum found, best first."""
+    """Best stroke over all starts (each shape enclosed at most once). kind: 'efficiency' (max
+    Δx/S) or 'displacement' (max Δx, starts also from the height function's sign regions).
+    ``candidates`` lists every distinct feasible local optimum found, best first."""
     if kind not in ("efficiency", "displacement"):
         raise ValueError(f"objective kind must be 'efficiency' or 'displacement', got {kind!r}")
 
     def fun(p):
-        dx, s, gdx, gs = objective.evaluate(p)
         if kind == "displacement":
+            dx, gdx = objective.displacement(p)
             return -dx, -gdx
+        dx, s, gdx, gs = objective.evaluate(p)
         return -dx / s, -(gdx * s - dx * gs) / s**2
 
     t0 = time.perf_counter()
@@ -200,37 +207,29 @@ def optimize_stroke(
         "options": {"max_iter": max_iter},
     }
 
+    probes = _probes(bound)
+
     def feasible(p) -> bool:
         curve = dense @ p.reshape(-1, 2)
-        # one loop per cycle: a stroke wound k times moves k times as far, a repeat, not a gait
-        return bool(np.max(np.abs(curve)) <= bound and abs(turning_number(curve)) == 1)
+        # each shape enclosed at most once: a loop wound k times moves k times as far, a repeat
+        # and not a new stroke, while a figure eight (regions of both senses) is one stroke
+        return bool(
+            np.max(np.abs(curve)) <= bound
+            and np.max(np.abs(winding_numbers(curve[::4], probes))) == 1
+        )
 
     found: dict[float, np.ndarray] = {}  # objective value (rounded: duplicates) → coefficients
     iterations = 0
-    for p0 in starts(objective.order, scale):
+    initial = starts(objective.order, scale)
+    if kind == "displacement":
+        initial += region_starts(objective.table, bound, objective.order)
+    for p0 in initial:
         res = minimize(fun, p0, **local)
         iterations += int(res.nit)
         if feasible(res.x):
             found.setdefault(round(float(res.fun), 12), res.x)
     if not found:
         raise RuntimeError(f"no start converged to a stroke within the joint limit ±{bound:g} rad")
-    if hops:
-
-        def collect(x, f, accept):
-            if feasible(x):
-                found.setdefault(round(float(f), 12), x.copy())
-
-        basinhopping(
-            fun,
-            found[min(found)],
-            niter=hops,
-            T=0.0,  # monotonic: every hop starts from the best optimum so far
-            stepsize=0.1 * bound,
-            minimizer_kwargs=local,
-            accept_test=lambda x_new, **_: feasible(x_new),
-            callback=collect,
-            rng=0,
-        )
     ranked = [found[f] for f in sorted(found)]
     return {
         "coefficients": ranked[0].reshape(-1, 2),
@@ -290,13 +289,83 @@ def towing_coefficient(numeric) -> float:
     return float(numeric.omega(0.0, 0.0)[0, 0])
 
 
-def turning_number(samples: np.ndarray) -> int:
-    """Turns of the tangent round a closed sampled curve: ±1 for a single loop, ±k for a
-    loop wound k times, 0 for a figure eight."""
-    d = np.roll(samples, -1, axis=0) - samples
-    angle = np.arctan2(d[:, 1], d[:, 0])
-    turn = np.angle(np.exp(1j * (np.roll(angle, -1) - angle)))
-    return int(round(np.sum(turn) / (2 * np.pi)))
+def winding_numbers(samples: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """Winding number of the closed polygon ``samples`` (n, 2) round each of ``points`` (m, 2):
+    +1 inside a counterclockwise loop, −1 inside a clockwise one, 2 inside a loop wound twice,
+    +1 and −1 in the two lobes of a figure eight (signed crossings of a rightward ray)."""
+    a, b = samples, np.roll(samples, -1, axis=0)
+    px, py = points[:, :1], points[:, 1:]
+    side = (b[:, 0] - a[:, 0]) * (py - a[:, 1]) - (px - a[:, 0]) * (b[:, 1] - a[:, 1])
+    up = (a[:, 1] <= py) & (b[:, 1] > py) & (side > 0)
+    down = (a[:, 1] > py) & (b[:, 1] <= py) & (side < 0)
+    return up.sum(axis=1) - down.sum(axis=1)
+
+
+def _probes(bound: float, n: int = 64) -> np.ndarray:
+    """n² cell centres covering the square |α_i| ≤ bound, where strokes' winding is probed."""
+    axis = (np.arange(n) + 0.5) / n * 2 * bound - bound
+    return np.stack(np.meshgrid(axis, axis, indexing="ij"), axis=-1).reshape(-1, 2)
+
+
+def region_starts(table: HeightTable, bound: float, order: int) -> list[np.ndarray]:
+    """Starts for the largest Δx within |α_i| ≤ bound, from where DA'_x has one sign.
+
+    Δx ≈ ∬ w DA'_x over the plane (w the stroke's winding number, |w| ≤ 1 for one stroke), so
+    the ideal stroke runs clockwise round the negative regions and anticlockwise round the
+    positive ones, crossing itself between them. The starts: the largest region of each sign
+    alone, joined by a bridge to each region of the other sign, and to all of them; each loop
+    is the zero contour (contourpy) of the sign region cut to the limit, fitted by least squares
+    with Fourier order ``order`` and shrunk into the limit."""
+    import contourpy
+
+    axis = np.linspace(-bound, bound, 161)
+    a1, a2 = np.meshgrid(axis, axis, indexing="ij")
+    h = table.height.ev(a1, a2)
+    h = h / max(float(np.max(np.abs(h))), 1e-300)
+    outside = np.maximum(np.abs(a1), np.abs(a2)) - bound * (1 - LIMIT_MARGIN)
+
+    def loops(f) -> list[np.ndarray]:
+        """Closed zero contours of f (f < 0 inside), counterclockwise, largest first."""
+        out = []
+        for line in contourpy.contour_generator(axis, axis, f.T).lines(0.0):
+            if len(line) > 8 and np.allclose(line[0], line[-1]):
+                x, y = line[:-1, 0], line[:-1, 1]
+                area = 0.5 * (np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1)))
+                out.append((abs(area), line[:-1] if area > 0 else line[-2::-1]))
+        return [loop for _, loop in sorted(out, key=lambda t: -t[0])]
+
+    positive = loops(np.maximum(-h, outside))  # anticlockwise round DA'_x > 0: +Δx
+    negative = [loop[::-1] for loop in loops(np.maximum(h, outside))]  # clockwise round < 0
+    curves = []
+    for main, other in ((positive, negative), (negative, positive)):
+        if main:
+            joined = main[0]
+            for loop in other:
+                curves.append(_bridge(main[0], loop))
+                joined = _bridge(joined, loop)
+            curves += [main[0], joined] if other else [main[0]]
+    return [_fit(c, order, bound) for c in curves]
+
+
+def _bridge(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """One closed polygon: along a, over to b at their nearest points, round b, back, on."""
+    d = np.linalg.norm(a[:, None] - b[None], axis=-1)
+    i, j = np.unravel_index(np.argmin(d), d.shape)
+    return np.concatenate([a[: i + 1], b[j:], b[: j + 1], a[i:]])
+
+
+def _fit(curve: np.ndarray, order: int, bound: float) -> np.ndarray:
+    """Least-squares Fourier coefficients (flattened) of a closed polygon traversed at uniform
+    arc-length speed, scaled about the origin to stay within ±bound."""
+    closed = np.vstack([curve, curve[:1]])
+    s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(closed, axis=0), axis=1))])
+    t = np.arange(N_T) / N_T
+    z = np.column_stack([np.interp(t * s[-1], s, closed[:, k]) for k in (0, 1)])
+    c = np.linalg.lstsq(fourier_basis(order, t)[0], z, rcond=None)[0]
+    dense = fourier_basis(order, np.linspace(0, 1, 4 * N_T, endpoint=False))[0]
+    peak = float(np.max(np.abs(dense @ c)))
+    inner = bound * (1 - 10 * LIMIT_MARGIN)
+    return (c * min(1.0, inner / peak)).ravel()
 
 
 #: a loop is pinched (a visible waist, as Tam & Hosoi's "peanut") when it leaves more than this
@@ -305,19 +374,32 @@ def turning_number(samples: np.ndarray) -> int:
 PINCHED = 0.01
 
 
+def is_crossed(samples: np.ndarray) -> bool:
+    """True if the closed curve encloses shapes in both senses (it crosses itself, as a
+    figure eight does)."""
+    w = winding_numbers(samples, _probes(1.01 * float(np.max(np.abs(samples))), 128))
+    return bool(w.max() > 0 > w.min())
+
+
 def hull_deficit(samples: np.ndarray) -> float:
     """1 − (area enclosed by the closed sampled curve) / (area of its convex hull): 0 for a
-    convex loop, larger the deeper it is pinched."""
+    convex loop, larger the deeper it is pinched. A crossed curve's enclosed area (any
+    sense) is counted on a 256² grid (accurate to ~1 %), a simple curve's exactly."""
     from scipy.spatial import ConvexHull
 
     x, y = samples[:, 0], samples[:, 1]
-    area = 0.5 * abs(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1)))
+    if is_crossed(samples):
+        w = float(np.max(np.abs(samples)))
+        inside = winding_numbers(samples, _probes(w, 256)) != 0
+        area = np.mean(inside) * (2 * w) ** 2
+    else:
+        area = 0.5 * abs(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1)))
     return float(max(0.0, 1.0 - area / ConvexHull(samples).volume))
 
 
 def is_pinched(samples: np.ndarray) -> bool:
-    """True if the closed curve is pinched: its hull deficit exceeds :data:`PINCHED`."""
-    return hull_deficit(samples) > PINCHED
+    """True if the closed curve is pinched: simple, with a hull deficit over :data:`PINCHED`."""
+    return not is_crossed(samples) and hull_deficit(samples) > PINCHED
 
 
 def principal_axes(samples: np.ndarray) -> dict:
@@ -350,6 +432,7 @@ def describe(
         "iterations": run["iterations"],
         "wall_time": run["wall_time"],
         "pinched": is_pinched(samples),
+        "crossed": is_crossed(samples),
         "hull_deficit": hull_deficit(samples),
         "principal_axes": principal_axes(samples),
         "samples": samples.tolist(),

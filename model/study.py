@@ -48,20 +48,19 @@ QUANTITIES: dict[str, dict[str, tuple[str, str]]] = {
         "efficient_stroke_distance": ("L", "its net translation per cycle d"),
     },
     "max_displacement_stroke": {
-        "max_displacement_dx": (
+        "max_displacement_distance": (
             "L",
-            "largest net Δx per cycle of a stroke within the joint limit |α_i| ≤ joint_limit "
-            "that a multi-start local search finds (a lower bound)",
+            "net translation per cycle d = |(Δx, Δy)| of the stroke of largest Δx within the "
+            "joint limit |α_i| ≤ joint_limit that a multi-start local search finds",
         ),
     },
 }
-#: basin hops of the maximum-displacement stroke search, and how many of its best local optima
-#: are then integrated exactly: without them, which of several optima within 1 % of each other
-#: the starts reach changes with λ and even with the BLAS thread count, and the located optimum
-#: λ moves by 2 % (measured, benchmarks/study_speed.py)
-DISPLACEMENT_HOPS, RERANKED = 32, 6
+#: how many of the maximum-displacement search's best local optima (by the Δx estimate) are
+#: integrated exactly: near-equal optima of the estimate differ in their exact d by more than
+#: they differ in the estimate
+RERANKED = 6
 #: the quantities an optimum is located for (the others describe the point)
-OPTIMIZED = ("purcell_peak_dx", "efficient_stroke_d_over_s", "max_displacement_dx")
+OPTIMIZED = ("purcell_peak_dx", "efficient_stroke_d_over_s", "max_displacement_distance")
 
 
 def columns(groups) -> dict[str, tuple[str, str]]:
@@ -123,22 +122,20 @@ def evaluate(regime: str, params: dict, groups, settings: dict, progress=progres
     for group in strokes:
         kind, bound = plans[group]
         objective = optimal.StrokeObjective(numeric, table, settings["stroke_order"])
-        hops = DISPLACEMENT_HOPS if kind == "displacement" else 0
-        run = optimal.optimize_stroke(objective, kind, bound, min(1.0, bound / 1.5), hops=hops)
-        # near-equal optima of the estimate differ in their exact Δx (the BVI error at this
-        # size): the best few are integrated and the exact best is kept
-        ranked = run["candidates"][: RERANKED if hops else 1]
+        run = optimal.optimize_stroke(objective, kind, bound, min(1.0, bound / 1.5))
+        ranked = run["candidates"][: RERANKED if kind == "displacement" else 1]
         evaluated = [
             optimal.exact_evaluation(numeric, coords, optimal.to_stroke(c), tol * length)
             for c in ranked
         ]
-        exact = max(evaluated, key=lambda e: e["dx"] if kind == "displacement" else e["efficiency"])
+        key = "distance" if kind == "displacement" else "efficiency"
+        exact = max(evaluated, key=lambda e: e[key])
         lap(group)
         if group == "efficient_stroke":
             out["efficient_stroke_d_over_s"] = exact["efficiency"] / length
             out["efficient_stroke_distance"] = exact["distance"] / length
         else:
-            out["max_displacement_dx"] = exact["dx"] / length
+            out["max_displacement_distance"] = exact["distance"] / length
         progress(f"{group}: {kind} optimum, exact d/S = {exact['efficiency']:.6g}")
     return {"quantities": out, "timing": timing}
 

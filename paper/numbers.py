@@ -63,7 +63,7 @@ for decoupled, coupled in zip(study["decoupled"], study["coupled"], strict=True)
         }
     )
 # the stroke-shape study: how much of its convex hull each optimum leaves uncovered
-SHAPE_KEYS = ("hull_deficit", "pinched", "distance")
+SHAPE_KEYS = ("hull_deficit", "pinched", "crossed", "distance")
 out["stroke_shapes"] = [
     {
         "case": case,

@@ -168,7 +168,9 @@ estimate was #r(so.efficiency.estimate.efficiency, d: 4). Its dimensionless effi
 centre, like Tam and Hosoi's.] else [Unlike Tam and Hosoi's "peanut" it is convex, a rounded
 oblong (@stroke-shapes asks why).]
 Within joint limits $|alpha_i| <= #so.joint_limit$ rad, the stroke of largest displacement
-($d = #r(so.max_displacement.distance, d: 4)$) #if so.max_displacement.pinched [is pinched,
+($d = #r(so.max_displacement.distance, d: 4)$) #if so.max_displacement.crossed [crosses
+itself: it runs clockwise round the well of negative x height and anticlockwise round the
+corners where that height turns positive, so that both push it forwards] else if so.max_displacement.pinched [is pinched,
 bending inwards where the x height function turns positive] else [is convex] (@fig7). At high Re
 the optimum reaches $d slash S = #r(sh.efficiency.efficiency, d: 4)$ and the best ellipse
 #r(sh.best_ellipse.efficiency, d: 4): Kanso's restriction to ellipses costs little. As the paper
@@ -320,10 +322,16 @@ each optimum leaves uncovered (0 for a convex loop; we call a loop pinched above
   columns: 3,
   align: (left, right, right),
   [model], [max $d slash S$], [max $Delta x$, $|alpha_i| <= #cl.joint_limit$ rad],
-  ..shapes.map(c => (model(c), pct(c.efficiency.hull_deficit), pct(c.max_displacement.hull_deficit))).flatten(),
+  ..shapes.map(c => (model(c), ..(c.efficiency, c.max_displacement).map(o => [#pct(o.hull_deficit)#if o.crossed [, crossed]]))).flatten(),
 ))
 #let pinched_speed = shapes.filter(c => c.efficiency.pinched)
 #let pinched_limit = shapes.filter(c => c.max_displacement.pinched)
+#let crossed = shapes.filter(c => c.efficiency.crossed or c.max_displacement.crossed)
+#if crossed.len() > 0 [
+  A crossed stroke (#crossed.map(c => model(c)).join(", ")) encloses shapes in both senses,
+  like a figure eight: it runs clockwise round negative x height and anticlockwise round
+  positive, so both regions push it forwards; its hull deficit counts what it encloses in
+  either sense. ]
 #if pinched_speed.len() == 0 [
   In none of these models is the speed-optimal stroke pinched: neither coupling nor the drag
   coefficients (drag ratio, the spheroids' rotational drag) make it so. ] else [
@@ -332,7 +340,7 @@ each optimum leaves uncovered (0 for a convex loop; we call a loop pinched above
 #if pinched_limit.len() > 0 [
   The stroke of largest displacement within the joint limit is pinched for
   #pinched_limit.map(c => model(c)).join(", "): there the limit binds, and the stroke
-  bends inwards between the corners of the allowed square. ] else [
+  bends inwards between the corners of the allowed square. ] else if shapes.all(c => not c.max_displacement.crossed) [
   The stroke of largest displacement within the joint limit is convex too at this Fourier
   order, with at most #pct(calc.max(..shapes.map(c => c.max_displacement.hull_deficit))) of
   its hull uncovered. ]
@@ -358,15 +366,15 @@ it. The gain is over equal links ($lambda = 1$).
 #let at(o) = if o.argmax == none [#o.sampled_argmax (sampled)] else [#r(o.argmax, d: 2) ± #pct(o.relative_accuracy)]
 #let gain(o) = if o.gain_over_default == none [–] else [+#pct(o.gain_over_default)]
 #let ratios = N.study.optima.map(o => o.drag_ratio).dedup()
-#let Q = ("purcell_peak_dx", "efficient_stroke_d_over_s", "max_displacement_dx")
+#let Q = ("purcell_peak_dx", "efficient_stroke_d_over_s", "max_displacement_distance")
 #align(center, table(
   columns: 7,
   align: right,
-  [$r$], [best $lambda$: Purcell peak], [gain], [best $lambda$: $d slash S$], [gain], [best $lambda$: max $Delta x$], [gain],
+  [$r$], [best $lambda$: Purcell peak], [gain], [best $lambda$: $d slash S$], [gain], [best $lambda$: max-$Delta x$ stroke's $d$], [gain],
   ..ratios.map(x => (([#x],) + Q.map(q => (at(opt(x, q)), gain(opt(x, q)))).flatten())).flatten(),
 ))
 #let p2 = N.study.optima.find(o => o.quantity == "purcell_peak_dx" and o.drag_ratio == 2.0)
-#let m2 = N.study.optima.find(o => o.quantity == "max_displacement_dx" and o.drag_ratio == 2.0)
+#let m2 = N.study.optima.find(o => o.quantity == "max_displacement_distance" and o.drag_ratio == 2.0)
 #let best(o) = if o.argmax == none { o.sampled_argmax } else { o.argmax }
 #let falling(q) = {
   let xs = ratios.map(x => best(opt(x, q)))
@@ -375,7 +383,7 @@ it. The gain is over equal links ($lambda = 1$).
 #let names = (
   purcell_peak_dx: [the Purcell peak],
   efficient_stroke_d_over_s: [$d slash S$],
-  max_displacement_dx: [the joint-limited $Delta x$],
+  max_displacement_distance: [the joint-limited stroke's $d$],
 )
 #let falls = Q.filter(q => falling(q))
 #let others = Q.filter(q => not falling(q))
@@ -390,10 +398,13 @@ it. The gain is over equal links ($lambda = 1$).
 #if p2 != none and m2 != none [
   At the paper's $r = 2$ the best design moves #gain(p2) farther per Purcell square and
   #gain(m2) farther per stroke within the joint limit than equal links. ]
-The joint-limited $Delta x$ is the best stroke a multi-start local search finds, a lower
-bound: at the larger drag ratios a pinched stroke family is found at some $lambda$ and missed
-at others, so that column's optima are less certain than their stated accuracy, which measures
-only the fit across $lambda$.
+The joint-limited stroke is the best a multi-start local search finds for the height-function
+estimate of $Delta x$, from circles, ellipses and loops round the regions where the x height
+function has one sign; the best six are integrated exactly and the largest net translation per
+cycle $d$ is kept. A stroke may cross itself (a figure eight, clockwise round negative height
+and anticlockwise round positive) but encloses no shape twice. We report $d$ rather than
+$Delta x$: for strokes of nearly equal $d$ the direction of the net translation, and with it
+$Delta x$, turns by several degrees with where the cycle starts, while $d$ does not.
 Giraldi, Martinon and Zoppello report roughly 60 % more displacement than the classical
 design @giraldi2015optimal. The setups differ: they optimize the stroke together with the
 design, from an asymptotic estimate for small strokes, while each of our quantities fixes its

@@ -162,7 +162,8 @@ def test_empty_cache_variable_means_the_default(tmp_path):
 
 
 @pytest.mark.parametrize(
-    "regime", ["low_re", pytest.param("high_re", marks=pytest.mark.slow)]  # high Re: 10 s
+    "regime",
+    ["low_re", pytest.param("high_re", marks=pytest.mark.slow)],  # high Re: 10 s
 )
 def test_serial_round_trip_is_exact(regime):
     d = derive(regime)

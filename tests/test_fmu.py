@@ -815,6 +815,40 @@ def test_span_bounds_are_inclusive_and_the_piece_budget_exact(built, version, ca
     s.freeInstance()
 
 
+@pytest.mark.parametrize("version", ["fmi2", "fmi3"])
+def test_every_parameter_is_checked_at_its_bounds(built, version, capfd):
+    """Each integer parameter one past its declared min or max is refused with its name and
+    accepted at both; each real parameter and input set to NaN is refused as not finite. (The
+    C mutation run found `regime < 0`, `gait > 4` and a finiteness check skipping the first
+    parameter surviving the suite.)"""
+    from fmpy import read_model_description
+    from fmpy.fmi1 import FMICallException
+
+    md = read_model_description(str(built[version]))
+    tunable = [v for v in md.modelVariables if v.causality in ("parameter", "input")]
+    ints = [v for v in tunable if v.type in ("Integer", "Int32")]
+    assert {v.name for v in ints} == {"regime", "added_mass", "gait"}
+    for v in ints:
+        lo, hi = int(v.min), int(v.max)
+        for value, ok in ((lo - 1, False), (lo, True), (hi, True), (hi + 1, False)):
+            _, _, s = _initialized_slave(built, version, **{v.name: value})
+            if ok:
+                s.exitInitializationMode()
+            else:
+                with pytest.raises(FMICallException):
+                    s.exitInitializationMode()
+                assert f"{v.name} = {value}: must be" in capfd.readouterr().out
+            s.freeInstance()
+    reals = [v for v in tunable if v.type in ("Real", "Float64")]
+    assert len(reals) > 10
+    for v in reals:
+        with pytest.raises(FMICallException):  # an input is refused when set, a parameter later
+            _, _, s = _initialized_slave(built, version, **{v.name: float("nan")})
+            s.exitInitializationMode()
+        out = capfd.readouterr().out
+        assert f"{v.name} = nan" in out and "finite" in out, (v.name, out)
+
+
 def test_fmu_parameter_spans_are_the_python_ones(built, capfd):
     from fmpy.fmi1 import FMICallException
 

@@ -109,6 +109,29 @@ def test_joint_limits_are_respected(models):
     assert np.max(np.abs(r)) <= 1.2
 
 
+def test_displacement_search_finds_the_figure_eight_a_simple_loop_cannot_beat(models):
+    """With the height function α₁ (negative left, positive right), Δx ≈ ∬ w α₁ is at most
+    b³ for a simple loop in |α_i| ≤ b (the half plane α₁ > 0 enclosed once) and 2b³ for a
+    figure eight (clockwise left, anticlockwise right). The search must find a crossed
+    stroke beyond b³, from the starts round the sign regions, and each shape enclosed once."""
+    from scipy.interpolate import RectBivariateSpline
+
+    b = 1.0
+    axis = np.linspace(-1.2, 1.2, 61)
+    a1 = np.meshgrid(axis, axis, indexing="ij")[0]
+    table = optimal.HeightTable(
+        RectBivariateSpline(axis, axis, a1), RectBivariateSpline(axis, axis, a1**2 / 2), 1.2
+    )
+    objective = optimal.StrokeObjective(models["low_re"], table, 3)
+    run = optimal.optimize_stroke(objective, "displacement", b, 0.8)
+    samples = optimal.to_stroke(run["coefficients"]).position(np.arange(512) / 512)
+    assert optimal.is_crossed(samples)
+    assert b**3 * 1.2 < run["estimate"] < 2 * b**3
+    for c in run["candidates"]:
+        loop = optimal.to_stroke(c).position(np.arange(512) / 512)
+        assert np.abs(optimal.winding_numbers(loop, optimal._probes(b))).max() == 1
+
+
 def test_pinch_detection():
     """The hull deficit: 0 for an ellipse, the notch's share for a notched square; a ripple
     that flips the curvature's sign but leaves no visible waist is not a pinch."""
@@ -128,15 +151,22 @@ def test_pinch_detection():
     assert not optimal.is_pinched(ripple)
 
 
-def test_turning_number_counts_loops():
-    """Single loops are ±1 (the optimizer's feasibility), wound loops ±k, figure eights 0: a
-    stroke traced three times per cycle moves three times as far and must not win."""
-    from swimgeom.model.optimal import turning_number
+def test_winding_numbers_tell_repeats_from_figure_eights():
+    """The optimizer's feasibility: a stroke encloses each shape at most once (|w| ≤ 1). A loop
+    traced three times per cycle moves three times as far and must not win; a figure eight
+    (w = +1 and −1 in its lobes) is one stroke, and crossed."""
+    from swimgeom.model.optimal import hull_deficit, is_crossed, winding_numbers
 
     t = np.linspace(0, 1, 512, endpoint=False)[:, None]
+    points = np.array([[0.0, 0.0], [0.9, 0.0], [0.0, 0.6], [2.0, 0.0], [0.5, 0.5], [-0.5, -0.5]])
     loop = np.hstack([np.cos(2 * np.pi * t), 0.5 * np.sin(2 * np.pi * t)])
-    assert turning_number(loop) == 1 and turning_number(loop[::-1]) == -1
+    assert winding_numbers(loop, points).tolist() == [1, 1, 0, 0, 0, 0]
+    assert winding_numbers(loop[::-1], points).tolist() == [-1, -1, 0, 0, 0, 0]
     thrice = np.hstack([np.cos(6 * np.pi * t), np.sin(6 * np.pi * t)])
-    assert turning_number(thrice) == 3
+    assert winding_numbers(thrice, points[:1]).tolist() == [3]
     eight = np.hstack([np.sin(2 * np.pi * t), np.sin(4 * np.pi * t)])
-    assert turning_number(eight) == 0
+    assert winding_numbers(eight, points[4:]).tolist() == [-1, 1]
+    assert is_crossed(eight) and not is_crossed(loop) and not is_crossed(thrice)
+    # a bow tie: two triangles of area 1 each in a hull of area 4 (the grid count: ~1 %)
+    bow = np.array([[-1.0, -1.0], [1.0, 1.0], [1.0, -1.0], [-1.0, 1.0]])
+    assert is_crossed(bow) and abs(hull_deficit(bow) - 0.5) < 0.01

@@ -95,7 +95,7 @@ def test_a_point_against_independent_evaluations():
     for a in (peak - 0.01, peak + 0.01):
         assert purcell.displacement(n, a, 1.0, 1e-12)[0] < q["purcell_peak_dx"]
     assert abs(purcell.displacement(n, q["purcell_reversal_amplitude"], 1.0, 1e-12)[0]) < 1e-9
-    assert 0 < q["max_displacement_dx"] and 0 < q["efficient_stroke_d_over_s"]
+    assert 0 < q["max_displacement_distance"] and 0 < q["efficient_stroke_d_over_s"]
     assert set(got["timing"]) >= {"purcell_samples", "height_table", "efficient_stroke"}
 
 
