@@ -389,9 +389,9 @@ def hull_deficit(samples: np.ndarray) -> float:
 
     x, y = samples[:, 0], samples[:, 1]
     if is_crossed(samples):
-        w = float(np.max(np.abs(samples)))
-        inside = winding_numbers(samples, _probes(w, 256)) != 0
-        area = np.mean(inside) * (2 * w) ** 2
+        reach = float(np.max(np.abs(samples)))
+        inside = winding_numbers(samples, _probes(reach, 256)) != 0
+        area = np.mean(inside) * (2 * reach) ** 2
     else:
         area = 0.5 * abs(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1)))
     return float(max(0.0, 1.0 - area / ConvexHull(samples).volume))
