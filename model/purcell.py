@@ -25,6 +25,10 @@ from scipy.optimize import brentq
 
 _UNIT = np.array([[1.0, 1.0], [1.0, -1.0], [-1.0, -1.0], [-1.0, 1.0]])  # clockwise corners
 _XTOL = 1e-12  # rad, Brent's bracket tolerance
+#: refinements agree to roundoff at best, so a tolerance is met once they agree to this times
+#: (1 + |value|) (measured: dΔx/da ≈ −0.86 at the high-Re reversal jitters by 2e-15 between
+#: 128 and 2048 nodes per edge, so the Brent roots' 100× tighter pass at 1e-15 could fail)
+ROUNDOFF = 64 * np.finfo(float).eps
 
 
 def _edge_pass(numeric, a: float, n: int, start: np.ndarray):
@@ -71,12 +75,12 @@ def _edge_pass(numeric, a: float, n: int, start: np.ndarray):
 
 def displacement(numeric, a: float, length: float, tol: float = 1e-13) -> tuple[float, float]:
     """(Δx, dΔx/da) of the clockwise Purcell square of amplitude ``a`` rad, in body lengths,
-    converged to ``tol`` (RuntimeError if 4096 nodes per edge do not get there)."""
+    converged to ``tol`` or to roundoff (RuntimeError if 4096 nodes per edge do not get there)."""
     n, previous = 16, None
     while n <= 4096:
         state = _edge_pass(numeric, float(a), n, np.zeros(6))
         here = np.array([state[0], state[3]]) / length
-        if previous is not None and np.max(np.abs(here - previous)) < tol:
+        if _converged(here, previous, tol):
             return float(here[0]), float(here[1])
         previous, n = here, 2 * n
     raise RuntimeError(f"Purcell displacement at a = {a:g} did not converge to {tol:g}")
@@ -119,10 +123,17 @@ def bvi(coords, numeric, a: float, length: float, tol: float = 1e-13) -> tuple[f
             line += float(w @ (fx[:, 0] * d1 + fx[:, 1] * d2))
             rim -= float(w @ hf.curl[side, 0])
         here = np.array([line, rim]) / length
-        if previous is not None and np.max(np.abs(here - previous)) < tol:
+        if _converged(here, previous, tol):
             return float(here[0]), float(here[1])
         previous, m = here, 2 * m
     raise RuntimeError(f"optimized BVI at a = {a:g} did not converge to {tol:g}")
+
+
+def _converged(here: np.ndarray, previous: np.ndarray | None, tol: float) -> bool:
+    """Two successive refinements agree to ``tol``, or to roundoff (:data:`ROUNDOFF`)."""
+    if previous is None:
+        return False
+    return bool(np.all(np.abs(here - previous) < np.maximum(tol, ROUNDOFF * (1 + np.abs(here)))))
 
 
 @dataclass(frozen=True)

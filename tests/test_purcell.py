@@ -90,3 +90,18 @@ def test_no_bracket_gives_none(swimmers):
     dx, bvi = sweep(numeric, coords, amplitudes)
     s = purcell.exact_summary(numeric, coords, amplitudes, dx, bvi, 1.0)
     assert s["peak_amplitude"] is None and s["sign_reversal_amplitude"] is None
+
+
+def test_a_tolerance_below_roundoff_is_met_at_roundoff():
+    """The Brent roots' tighter pass asks 1e-15 of values near 1, which successive
+    refinements meet only by luck (the CI workflow once failed on it at the high-Re reversal):
+    a tolerance under the roundoff floor converges there, and the result agrees with the
+    1e-13 one to that floor."""
+    from swimgeom.model.connection import connection
+
+    n = connection("high_re", {"added_mass": "potential_flow"})
+    tight = purcell.displacement(n, 2.03257, 1.0, 1e-300)
+    loose = purcell.displacement(n, 2.03257, 1.0, 1e-13)
+    np.testing.assert_allclose(tight, loose, rtol=0, atol=1e-13)
+    assert purcell._converged(np.array([1.0]), np.array([1.0 + 1e-14]), 1e-300)
+    assert not purcell._converged(np.array([1.0]), np.array([1.0 + 1e-13]), 1e-300)
