@@ -36,31 +36,31 @@ def fmu_inputs(root: Path) -> tuple[Path, list[Path], list[Path]]:
     (benchmarks/mutation_c.py) names one fresh folder in $SWIMGEOM_FMU_TEST_INPUTS for all its
     mutants, which change only fmu/src: the inputs are made once there and reused."""
     shared = os.environ.get("SWIMGEOM_FMU_TEST_INPUTS")
-    if shared and (Path(shared) / "complete").is_file():
-        root = Path(shared)
-        return root / "codegen", sorted(root.glob("coords_*.npz")), sorted(root.glob("table_*.npz"))
     root = Path(shared) if shared else root
     codegen = root / "codegen"
+    tables = {
+        case: root / f"table_{case}_{fmu_build.TABLE_CASES[case][0]}.npz"
+        for case in fmu_build.COUPLED_REGIMES.values()
+    }
+    coords = [root / f"coords_{k}.npz" for k in range(len(fmu_build.TABLE_CASES))]
+    if (root / "complete").is_file():
+        return codegen, coords, list(tables.values())
     codegen.mkdir(parents=True, exist_ok=True)
     for regime in ("low_re", "high_re"):
         d = derive(regime)
         header, source = generate_c(d)
         (codegen / f"{c_prefix(d)}.h").write_text(header)
         (codegen / f"{c_prefix(d)}.c").write_text(source)
-    tables = {}
-    for case, points in zip(fmu_build.COUPLED_REGIMES.values(), (11, 9), strict=True):
+    for case, points in zip(tables, (11, 9), strict=True):
         regime, params = fmu_build.TABLE_CASES[case]
-        tables[case] = root / f"table_{case}_{regime}.npz"
         formats.save_npz(tables[case], **build_table(regime, params, points, workers=1))
-    coords = []
     for k, (regime, params) in enumerate(fmu_build.TABLE_CASES):
-        path = root / f"coords_{k}.npz"
         if "hydrodynamics" in params:
             tabulated = load_table(tables[k], regime, params)
-            analysis.run_optimize(regime, params, Grid(31, tabulated.half_width), path, tabulated)
+            grid = Grid(31, tabulated.half_width)
+            analysis.run_optimize(regime, params, grid, coords[k], tabulated)
         else:
-            analysis.run_optimize(regime, params, Grid(31), path)
-        coords.append(path)
+            analysis.run_optimize(regime, params, Grid(31), coords[k])
     (root / "complete").touch()
     return codegen, coords, list(tables.values())
 
