@@ -109,6 +109,43 @@ def test_joint_limits_are_respected(models):
     assert np.max(np.abs(r)) <= 1.2
 
 
+def test_a_stroke_over_the_limit_between_samples_is_scaled_onto_it():
+    """The joint constraint binds only at the optimizer's nodes: a stroke that overshoots
+    between them is scaled onto the limit (checked on a far finer sampling), not lost."""
+    bound, order = 1.5, 4
+    t = np.linspace(0, 1, 200_001)
+    phi = optimal.fourier_basis(order, t)[0]
+    c = np.zeros((2 * order + 1, 2))
+    c[7, 0] = bound * (1 + 3e-4) * np.cos(0.3)  # α1 = A cos(8πt − 0.3): peaks between samples
+    c[8, 0] = bound * (1 + 3e-4) * np.sin(0.3)
+    c[1, 1] = 0.5
+    fixed = optimal.onto_limit(c.ravel(), bound).reshape(-1, 2)
+    peak = np.max(np.abs(phi @ fixed))
+    assert bound * (1 - 1e-4) < peak <= bound
+    scale = fixed[7, 0] / c[7, 0]
+    assert scale < 1
+    np.testing.assert_allclose(fixed, scale * c, rtol=1e-15)  # the same stroke, scaled
+    inside = c * 0.99
+    assert np.array_equal(optimal.onto_limit(inside.ravel(), bound), inside.ravel())
+
+
+@pytest.mark.slow  # a study point's height table and stroke search
+def test_displacement_search_keeps_a_stroke_pressed_into_the_limit():
+    """At link ratio 2, drag ratio 10 the best stroke within ±1.5 rad has a lobe pressed into
+    the corner α1 = 1.5; it overshoots the limit between the constraint nodes by 6e-5. The
+    search used to discard it and report a stroke 3.4 % worse (estimate 0.4491, found by
+    starting from the optima at link ratio 1.8)."""
+    from swimgeom.model.connection import connection
+
+    n = connection("low_re", {"link_ratio": 2.0, "drag_ratio": 10.0})
+    coords = optimize(n, Grid(31))
+    objective = optimal.StrokeObjective(n, optimal.height_table(n, coords, 81), 4)
+    run = optimal.optimize_stroke(objective, "displacement", 1.5, 1.0)
+    assert run["estimate"] > 0.4645
+    r = optimal.to_stroke(run["coefficients"]).position(np.linspace(0, 1, 100_001))
+    assert np.max(np.abs(r)) <= 1.5
+
+
 def test_displacement_search_finds_the_figure_eight_a_simple_loop_cannot_beat(models):
     """With the height function α₁ (negative left, positive right), Δx ≈ ∬ w α₁ is at most
     b³ for a simple loop in |α_i| ≤ b (the half plane α₁ > 0 enclosed once) and 2b³ for a
