@@ -30,21 +30,21 @@ def inverse(g) -> np.ndarray:
 
 
 def exp(xi) -> np.ndarray:
-    """Group exponential of a twist (exact; the ω → 0 limit is handled by series)."""
+    """Group exponential of a twist, accurate to rounding for every ω."""
     vx, vy, w = _split(xi)
-    small = np.abs(w) < 1e-6
-    ws = np.where(small, 1.0, w)
-    a = np.where(small, 1 - w**2 / 6 + w**4 / 120, np.sin(ws) / ws)  # sin ω / ω
-    b = np.where(small, w / 2 - w**3 / 24 + w**5 / 720, (1 - np.cos(ws)) / ws)  # (1 − cos ω)/ω
+    tiny = np.abs(w) < 1e-8  # there sin ω / ω = 1 and (1 − cos ω)/ω = ω/2 to rounding
+    ws = np.where(tiny, 1.0, w)
+    a = np.where(tiny, 1.0, np.sin(ws) / ws)
+    b = np.where(tiny, w / 2, 2 * np.sin(ws / 2) ** 2 / ws)  # (1 − cos ω)/ω, no cancellation
     return np.stack([a * vx - b * vy, b * vx + a * vy, w], axis=-1)
 
 
 def log(g) -> np.ndarray:
-    """Inverse of :func:`exp` for |θ| < π."""
+    """Inverse of :func:`exp` for |θ| < π, accurate to rounding."""
     x, y, t = _split(g)
-    small = np.abs(t) < 1e-6
-    ts = np.where(small, 1.0, t)
-    half = np.where(small, 1 - t**2 / 12, (ts / 2) / np.tan(ts / 2))  # (θ/2) cot(θ/2)
+    tiny = np.abs(t) < 1e-8  # there (θ/2) cot(θ/2) = 1 to rounding
+    ts = np.where(tiny, 1.0, t)
+    half = np.where(tiny, 1.0, (ts / 2) / np.tan(ts / 2))  # (θ/2) cot(θ/2)
     return np.stack([half * x + t / 2 * y, -t / 2 * x + half * y, t], axis=-1)
 
 
@@ -60,7 +60,8 @@ def bracket(xi, eta) -> np.ndarray:
     """Lie bracket [ξ, η] = (ξ̂η̂ − η̂ξ̂)^∨ of se(2): (−ω_ξ η_y + ω_η ξ_y, ω_ξ η_x − ω_η ξ_x, 0)."""
     ax, ay, aw = _split(xi)
     bx, by, bw = _split(eta)
-    return np.stack([-aw * by + bw * ay, aw * bx - bw * ax, np.zeros_like(aw * bw)], axis=-1)
+    zero = np.zeros(np.broadcast_shapes(aw.shape, bw.shape))
+    return np.stack([-aw * by + bw * ay, aw * bx - bw * ax, zero], axis=-1)
 
 
 def product(steps) -> np.ndarray:

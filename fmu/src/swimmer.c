@@ -293,17 +293,19 @@ static void rbracket(const double a[3], const double b[3], double out[3])
     out[2] = 0.0;
 }
 
-/* g <- g exp(w), exactly. */
+/* g <- g exp(w), accurate to rounding: below |th| = 1e-8, sin th / th = 1 and
+   (1 - cos th) / th = th / 2 to rounding; above, 2 sin^2(th/2) / th has no cancellation. */
 static void compose_exp(double g[3], const double w[3])
 {
     const double th = w[2];
     double a, b, dx, dy;
-    if (fabs(th) < 1e-6) {
-        a = 1 - th * th / 6;
-        b = th / 2 - th * th * th / 24;
+    if (fabs(th) < 1e-8) {
+        a = 1;
+        b = th / 2;
     } else {
+        const double s = sin(th / 2);
         a = sin(th) / th;
-        b = (1 - cos(th)) / th;
+        b = 2 * s * s / th;
     }
     dx = a * w[0] - b * w[1];
     dy = b * w[0] + a * w[1];
