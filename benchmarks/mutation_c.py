@@ -10,7 +10,8 @@ is restored after every mutant, also on Ctrl-C or SIGTERM. The tests' Python-mad
 run, in a folder named by $SWIMGEOM_FMU_TEST_INPUTS, and with ccache installed
 (Debian: /usr/lib/ccache) only swimmer.c is compiled again. --shard K/N runs every N-th
 mutant from the K-th, so N clones of the repository can share the work (each mutates its own
-swimmer.c).
+swimmer.c). The tests run in a kill-first order: a test that killed a mutant moves to the front
+for the next ones (with -x a killed mutant then usually costs one FMU build and one test).
 
     uv run python benchmarks/mutation_c.py [--sample N] [--seed S] [--shard K/N] [--tests PYTEST_K]
 """
@@ -85,20 +86,33 @@ def mutants(text: str) -> list[tuple[int, int, str, str]]:
     return out
 
 
-def killed(tests: str, timeout: float, inputs: Path) -> tuple[bool, str]:
-    command = [sys.executable, "-m", "pytest", "-x", "-q"]  # pytest's cache: warm derivations
-    command += ["tests/test_fmu.py", "-k", tests]
+def _pytest(args: list[str], timeout: float, inputs: Path) -> subprocess.CompletedProcess:
+    return subprocess.run(
+        [sys.executable, "-m", "pytest", "-q", *args],  # pytest's cache: warm derivations
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=timeout,
+        env={**os.environ, "PATH": PATH, "SWIMGEOM_FMU_TEST_INPUTS": str(inputs)},
+    )
+
+
+def test_ids(tests: str, inputs: Path) -> list[str]:
+    """Node ids of the selected FMU tests, in file order."""
+    out = _pytest(["--collect-only", "tests/test_fmu.py", "-k", tests], 600.0, inputs)
+    return [line for line in out.stdout.splitlines() if line.startswith("tests/test_fmu.py::")]
+
+
+def killed(order: list[str], timeout: float, inputs: Path) -> tuple[bool, str]:
+    """Whether the tests, run in `order` and stopping at the first failure, kill the mutant;
+    a test that fails moves to the front of `order`."""
     try:
-        out = subprocess.run(
-            command,
-            cwd=ROOT,
-            capture_output=True,
-            text=True,
-            timeout=timeout,
-            env={**os.environ, "PATH": PATH, "SWIMGEOM_FMU_TEST_INPUTS": str(inputs)},
-        )
+        out = _pytest(["-x", *order], timeout, inputs)
     except subprocess.TimeoutExpired:
         return True, "timeout"
+    failed = re.findall(r"^FAILED (\S+)", out.stdout, re.M)
+    if failed and failed[0] in order:
+        order.insert(0, order.pop(order.index(failed[0])))
     return out.returncode != 0, (out.stdout.strip().splitlines() or ["?"])[-1]
 
 
@@ -125,9 +139,10 @@ def main() -> None:
     print(f"compilers through ccache: {'yes' if CCACHE.is_dir() else 'no (not installed)'}")
     survivors, t0 = [], time.perf_counter()
     with tempfile.TemporaryDirectory() as inputs:
+        order = test_ids(args.tests, Path(inputs))
         for run in ("making the inputs", "timed"):  # the second run reuses the inputs
             start = time.perf_counter()
-            failed, summary = killed(args.tests, args.timeout or 3600.0, Path(inputs))
+            failed, summary = killed(order, args.timeout or 3600.0, Path(inputs))
             if failed:
                 sys.exit(f"the unmutated tests fail ({summary}): nothing to compare")
             print(f"unmutated, {run}: {summary}")
@@ -137,7 +152,7 @@ def main() -> None:
             for i, (a, b, old, new) in enumerate(todo, 1):
                 SOURCE.write_text(original[:a] + new + original[b:])
                 line = original.count("\n", 0, a) + 1
-                dead, summary = killed(args.tests, timeout, Path(inputs))
+                dead, summary = killed(order, timeout, Path(inputs))
                 where = f"line {line}: {old!r} → {new!r}"
                 print(f"[{i}/{len(todo)}] {'killed ' if dead else 'SURVIVED'} {where} ({summary})")
                 if not dead:

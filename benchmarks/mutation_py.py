@@ -6,7 +6,8 @@ surviving mutants; asserts nothing. Not part of `.ci/run`: each mutant costs a t
 
 Makes a cosmic-ray session of every mutant of the file, keeps a seeded random sample of N (the
 rest are marked skipped, as cosmic-ray's own filters do), runs the sample with the test
-command (`python -m pytest -x -q` and the --tests arguments, default the fast suite), and
+command (`python -m pytest -x -q` and the --tests arguments, default the fast suite; the
+derivations the unmutated run makes are reused by every mutant outside derivation/), and
 prints each survivor with its operator, line and source. cosmic-ray mutates the file in place
 and restores it after each mutant: do not edit or commit while it runs.
 """
@@ -17,12 +18,22 @@ import shlex
 import subprocess
 import sys
 import tempfile
+import time
 from pathlib import Path
 
 from cosmic_ray.work_db import WorkDB, use_db
 from cosmic_ray.work_item import TestOutcome, WorkerOutcome, WorkResult
 
 REPO = Path(__file__).resolve().parents[1]
+COSMIC_RAY = [sys.executable, "-c", "import sys; from cosmic_ray.cli import main; sys.exit(main())"]
+
+
+def _progress(session: Path, skipped: int) -> tuple[int, int]:
+    """(done, survived) of the sampled mutants, read from cosmic-ray's session."""
+    with use_db(str(session), WorkDB.Mode.open) as db:
+        results = [r for _, r in db.completed_work_items]
+    survived = sum(r.test_outcome == TestOutcome.SURVIVED for r in results)
+    return len(results) - skipped, survived
 
 
 def main() -> None:
@@ -36,10 +47,15 @@ def main() -> None:
     module = (REPO / args.module).resolve()
     if not module.is_file() or module.suffix != ".py":
         sys.exit(f"{args.module}: not a Python file of this repository")
-    command = f"{shlex.quote(sys.executable)} -m pytest -x -q -p no:cacheprovider {args.tests}"
-    if subprocess.run(command, shell=True, cwd=REPO, capture_output=True).returncode:
-        sys.exit(f"the unmutated tests fail: {command}")
     with tempfile.TemporaryDirectory() as tmp:
+        # pytest's cache in the run's own folder: the unmutated run derives into it, mutants of
+        # other stages reuse that, and a mutated derivation (a new cache key) costs its own
+        command = (
+            f"{shlex.quote(sys.executable)} -m pytest -x -q"
+            f" -o cache_dir={shlex.quote(str(Path(tmp) / 'pytest-cache'))} {args.tests}"
+        )
+        if subprocess.run(command, shell=True, cwd=REPO, capture_output=True).returncode:
+            sys.exit(f"the unmutated tests fail: {command}")
         config, session = Path(tmp) / "cosmic-ray.toml", Path(tmp) / "session.sqlite"
         config.write_text(
             "[cosmic-ray]\n"
@@ -50,7 +66,7 @@ def main() -> None:
             "[cosmic-ray.distributor]\n"
             'name = "local"\n'
         )
-        subprocess.run(["cosmic-ray", "init", str(config), str(session)], cwd=REPO, check=True)
+        subprocess.run([*COSMIC_RAY, "init", str(config), str(session)], cwd=REPO, check=True)
         with use_db(str(session), WorkDB.Mode.open) as db:
             items = list(db.pending_work_items)
             keep = set(
@@ -61,7 +77,13 @@ def main() -> None:
                 [it.job_id for k, it in enumerate(items) if k not in keep], skipped
             )
         print(f"{module.relative_to(REPO)}: {len(items)} mutants, running {len(keep)}", flush=True)
-        subprocess.run(["cosmic-ray", "exec", str(config), str(session)], cwd=REPO, check=True)
+        run = subprocess.Popen([*COSMIC_RAY, "exec", str(config), str(session)], cwd=REPO)
+        while run.poll() is None:
+            time.sleep(30)
+            done, survived = _progress(session, len(items) - len(keep))
+            print(f"  {done} of {len(keep)} done, {survived} survived", flush=True)
+        if run.returncode:
+            sys.exit(f"cosmic-ray exec failed ({run.returncode})")
         lines = module.read_text().splitlines()
         survivors, ran = [], 0
         with use_db(str(session), WorkDB.Mode.open) as db:

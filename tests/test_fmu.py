@@ -842,9 +842,12 @@ def test_every_parameter_is_checked_at_its_bounds(built, version, capfd):
     reals = [v for v in tunable if v.type in ("Real", "Float64")]
     assert len(reals) > 10
     for v in reals:
+        _, vr, s = _initialized_slave(built, version)
+        set_real = s.setReal if version == "fmi2" else s.setFloat64
         with pytest.raises(FMICallException):  # an input is refused when set, a parameter later
-            _, _, s = _initialized_slave(built, version, **{v.name: float("nan")})
+            set_real([vr[v.name]], [float("nan")])
             s.exitInitializationMode()
+        s.freeInstance()
         out = capfd.readouterr().out
         assert f"{v.name} = nan" in out and "finite" in out, (v.name, out)
 
