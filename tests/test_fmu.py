@@ -193,6 +193,27 @@ def test_coupled_regime_refuses_and_warns(built, capfd, regime, design):
     with pytest.raises(Exception):  # noqa: B017 - fmpy raises its own error types
         checks.simulate_purcell(built["fmi2"], regime, w + 0.05)
     assert f"gait_amplitude = {w + 0.05:g}" in capfd.readouterr().out
+    from fmpy.fmi1 import FMICallException
+
+    # every shape the chosen gait reaches is checked, and only those (the C mutation run found
+    # the ellipse's amplitudes unchecked when `gait == 2` became `gait == 4`)
+    for gait_code, name in [
+        (2, "ellipse_amplitude1"),
+        (2, "ellipse_amplitude2"),
+        (0, "alpha1_start"),
+        (0, "alpha2_start"),
+    ]:
+        for gait_used, refused in ((gait_code, True), (1, False)):  # 1: Purcell uses neither
+            _, _, s = _initialized_slave(
+                built, "fmi2", regime=regime, gait=gait_used, **{name: w + 0.05}
+            )
+            if refused:
+                with pytest.raises(FMICallException):
+                    s.exitInitializationMode()
+                assert f"{name} = {w + 0.05:g}: regime {regime} needs" in capfd.readouterr().out
+            else:
+                s.exitInitializationMode()
+            s.freeInstance()
     other = checks.simulate_purcell(built["fmi2"], regime, 1.0, joint_gap=0.2)
     assert np.isnan([other[k] for k in ("x", "y", "theta", "x_opt")]).all()
     out = capfd.readouterr().out
