@@ -17,16 +17,19 @@ function inverse(g) {
   return [-c * g[0] - s * g[1], s * g[0] - c * g[1], -g[2]];
 }
 
-/* g <- g exp(w), exactly (the FMU's compose_exp). */
+/* g <- g exp(w), accurate to rounding (the FMU's compose_exp): below |th| = 1e-8,
+   sin th / th = 1 and (1 - cos th) / th = th / 2 to rounding; above, 2 sin^2(th/2) / th has no
+   cancellation. */
 function composeExp(g, w) {
   const th = w[2];
   let a, b;
-  if (Math.abs(th) < 1e-6) {
-    a = 1 - th * th / 6;
-    b = th / 2 - th * th * th / 24;
+  if (Math.abs(th) < 1e-8) {
+    a = 1;
+    b = th / 2;
   } else {
+    const s = Math.sin(th / 2);
     a = Math.sin(th) / th;
-    b = (1 - Math.cos(th)) / th;
+    b = 2 * s * s / th;
   }
   const dx = a * w[0] - b * w[1], dy = b * w[0] + a * w[1];
   const c = Math.cos(g[2]), s = Math.sin(g[2]);
