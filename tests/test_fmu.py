@@ -860,6 +860,17 @@ def test_every_parameter_is_checked_at_its_bounds(built, version, capfd):
                     s.exitInitializationMode()
                 assert f"{v.name} = {value}: must be" in capfd.readouterr().out
             s.freeInstance()
+    # the period must be > 0 even where its length is not used (external gait: the C run
+    # found `> 0` -> `>= 0` surviving, as the gait-work check refuses 0 under the others)
+    for period, ok in ((0.0, False), (-1.0, False), (1e-300, True)):
+        _, _, s = _initialized_slave(built, version, gait=0, gait_period=period)
+        if ok:
+            s.exitInitializationMode()
+        else:
+            with pytest.raises(FMICallException):
+                s.exitInitializationMode()
+            assert f"gait_period = {period:g}: must be > 0" in capfd.readouterr().out
+        s.freeInstance()
     reals = [v for v in tunable if v.type in ("Real", "Float64")]
     assert len(reals) > 10
     for v in reals:
