@@ -195,15 +195,16 @@ def test_coupled_regime_refuses_and_warns(built, capfd, regime, design):
     assert f"gait_amplitude = {w + 0.05:g}" in capfd.readouterr().out
     from fmpy.fmi1 import FMICallException
 
-    # every shape the chosen gait reaches is checked, and only those (the C mutation run found
-    # the ellipse's amplitudes unchecked when `gait == 2` became `gait == 4`)
-    for gait_code, name in [
-        (2, "ellipse_amplitude1"),
-        (2, "ellipse_amplitude2"),
-        (0, "alpha1_start"),
-        (0, "alpha2_start"),
+    # every shape the chosen gait reaches is checked at initialization, and only those (the C
+    # mutation run found the ellipse's amplitudes unchecked when `gait == 2` became `gait == 4`)
+    for used, unused, name in [
+        (1, 2, "gait_amplitude"),
+        (2, 1, "ellipse_amplitude1"),
+        (2, 1, "ellipse_amplitude2"),
+        (0, 1, "alpha1_start"),
+        (0, 1, "alpha2_start"),
     ]:
-        for gait_used, refused in ((gait_code, True), (1, False)):  # 1: Purcell uses neither
+        for gait_used, refused in ((used, True), (unused, False)):
             _, _, s = _initialized_slave(
                 built, "fmi2", regime=regime, gait=gait_used, **{name: w + 0.05}
             )
@@ -707,7 +708,9 @@ def test_tolerance_rule_is_the_python_one(built, version, capfd):
     from swimgeom.derivation.parameters import TOLERANCE_RANGE
 
     lowest = TOLERANCE_RANGE[0]
-    for tol, ok in ((1e-300, False), (lowest * 0.99, False), (lowest, True)):
+    highest = TOLERANCE_RANGE[1]  # exclusive (a C survivor: `<` -> `<=` there)
+    cases = [(1e-300, False), (lowest * 0.99, False), (lowest, True)]
+    for tol, ok in [*cases, (highest, False), (highest * (1 - 1e-12), True)]:
         _, _, s = _initialized_slave(built, version, tolerance=tol)
         if ok:
             s.exitInitializationMode()
