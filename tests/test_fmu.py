@@ -219,6 +219,11 @@ def test_coupled_regime_refuses_and_warns(built, capfd, regime, design):
     assert np.isnan([other[k] for k in ("x", "y", "theta", "x_opt")]).all()
     out = capfd.readouterr().out
     assert f"(regime {regime}) is tabulated for {design} and 0.2" in out
+    # the coupled tables are for equal links (C survivors: `k >= 0` -> `k > 0` let regime 3
+    # use them for any link ratio; the message's table value 1 -> 0 went unread)
+    unequal = checks.simulate_purcell(built["fmi2"], regime, 1.0, link_ratio=1.5)
+    assert np.isnan([unequal[k] for k in ("x", "y", "theta", "x_opt")]).all()
+    assert f"(regime {regime}) is tabulated for link_ratio = 1 and" in capfd.readouterr().out
 
 
 def test_tables_for_another_swimmer(built, tmp_path, capfd):
