@@ -97,7 +97,7 @@ def _pytest(args: list[str], timeout: float, inputs: Path) -> subprocess.Complet
     )
 
 
-def test_ids(tests: str, inputs: Path) -> list[str]:
+def collect_ids(tests: str, inputs: Path) -> list[str]:
     """Node ids of the selected FMU tests, in file order."""
     out = _pytest(["--collect-only", "tests/test_fmu.py", "-k", tests], 600.0, inputs)
     return [line for line in out.stdout.splitlines() if line.startswith("tests/test_fmu.py::")]
@@ -139,7 +139,7 @@ def main() -> None:
     print(f"compilers through ccache: {'yes' if CCACHE.is_dir() else 'no (not installed)'}")
     survivors, t0 = [], time.perf_counter()
     with tempfile.TemporaryDirectory() as inputs:
-        order = test_ids(args.tests, Path(inputs))
+        order = collect_ids(args.tests, Path(inputs))
         for run in ("making the inputs", "timed"):  # the second run reuses the inputs
             start = time.perf_counter()
             failed, summary = killed(order, args.timeout or 3600.0, Path(inputs))
