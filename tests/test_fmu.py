@@ -215,6 +215,10 @@ def test_coupled_regime_refuses_and_warns(built, capfd, regime, design):
             else:
                 s.exitInitializationMode()
             s.freeInstance()
+        # the table's edge itself is in it (a C survivor: `<= w` -> `< w`)
+        _, _, s = _initialized_slave(built, "fmi2", regime=regime, gait=used, **{name: w})
+        s.exitInitializationMode()
+        s.freeInstance()
     other = checks.simulate_purcell(built["fmi2"], regime, 1.0, joint_gap=0.2)
     assert np.isnan([other[k] for k in ("x", "y", "theta", "x_opt")]).all()
     out = capfd.readouterr().out
@@ -224,6 +228,43 @@ def test_coupled_regime_refuses_and_warns(built, capfd, regime, design):
     unequal = checks.simulate_purcell(built["fmi2"], regime, 1.0, link_ratio=1.5)
     assert np.isnan([unequal[k] for k in ("x", "y", "theta", "x_opt")]).all()
     assert f"(regime {regime}) is tabulated for link_ratio = 1 and" in capfd.readouterr().out
+
+
+@pytest.mark.parametrize(
+    "regime, name, motion",
+    [
+        (1, "drag_ratio", "x_opt"),
+        (1, "link_ratio", "x_opt"),
+        (2, "aspect_ratio", "x_opt"),
+        (3, "aspect_ratio", "x"),
+        (3, "link_ratio", "x"),
+        (4, "spheroid_aspect_ratio", "x"),
+    ],
+)
+def test_a_design_matches_its_table_to_1e_12_relative(built, capfd, regime, name, motion):
+    """A design value within 1e-12 relative of the one tabulated (a value that went through
+    text) uses the table; 1.5e-12 off, or 20 % off, gives NaN and a warning naming the
+    table's value and the one given (C survivors: the relative tolerance `*` -> `/` and
+    1e-12 -> 2e-12, and the coupled warning naming the given aspect ratio as the table's)."""
+    from fmpy import read_model_description
+
+    md = read_model_description(str(built["fmi2"]))
+    table = float(next(v.start for v in md.modelVariables if v.name == name))
+    outputs = ("x", "x_opt")
+    for factor, matches in ((1 + 0.5e-12, True), (1 + 1.5e-12, False), (1.2, False)):
+        _, vr, s = _initialized_slave(built, "fmi2", regime=regime, **{name: table * factor})
+        s.exitInitializationMode()
+        got = dict(zip(outputs, s.getReal([vr[k] for k in outputs]), strict=True))
+        s.freeInstance()
+        out = capfd.readouterr().out
+        assert np.isfinite(got[motion]) == matches, (factor, got)
+        assert ("are NaN" not in out) == matches, out
+        if factor == 1.2:
+            given = f"{table * factor:g}"
+            said = f"for {name} = {table:g}" + (
+                " and joint_gap = 0.1, not " if regime > 2 else ", not "
+            )
+            assert said + given in out, out
 
 
 def test_tables_for_another_swimmer(built, tmp_path, capfd):
@@ -705,6 +746,43 @@ def test_tiny_gait_period_in_model_exchange_is_refused(built, capfd):
     m.freeInstance()
 
 
+def test_gait_period_resolution_is_relative_to_the_time(built, capfd):
+    """A built-in gait's piece (a quarter period of the square, a period of the ellipse) must
+    exceed 1e-12 max(1, |t|, |t + h|) over a step [t, t + h]; the refusal names that bound.
+    (C survivors: the bound's factor, its floor 1 and t + h, and the bound it suggests.)"""
+    from fmpy.fmi1 import FMICallException
+
+    cases = [  # start, gait, piece / 1e-12 scale, suggested bound
+        (0.0, 1, 1.5, None),
+        (0.0, 1, 0.5, "4e-12"),
+        (0.0, 2, 1.5, None),
+        (0.0, 2, 0.5, "1e-12"),
+        (1e6, 1, 1.5, None),
+        (1e6, 1, 0.5, "4e-06"),
+    ]
+    for start, gait_kind, ratio, suggested in cases:
+        period = (4.0 if gait_kind == 1 else 1.0) * ratio * 1e-12 * max(1.0, start)
+        _, _, s = _initialized_slave(built, "fmi2", start, gait=gait_kind, gait_period=period)
+        if suggested is None:
+            s.exitInitializationMode()
+        else:
+            with pytest.raises(FMICallException):
+                s.exitInitializationMode()
+            out = capfd.readouterr().out
+            assert f"too short to resolve at time {start:g}" in out, out
+            assert f"use gait_period > {suggested}" in out, out
+        s.freeInstance()
+    # a step to 2e6 from 1e6: a piece of 1.5e-6 resolves at its start but not at its end
+    _, _, s = _initialized_slave(built, "fmi2", 1e6, gait=1, gait_period=6e-6)
+    s.exitInitializationMode()
+    capfd.readouterr()
+    with pytest.raises(FMICallException):
+        s.doStep(currentCommunicationPoint=1e6, communicationStepSize=1e6)
+    out = capfd.readouterr().out
+    assert "too short to resolve at time 1e+06" in out and "use gait_period > 8e-06" in out, out
+    s.freeInstance()
+
+
 @pytest.mark.parametrize("version", ["fmi2", "fmi3"])
 def test_tolerance_rule_is_the_python_one(built, version, capfd):
     """tolerance 1e-300 was accepted by the FMU (its error estimate rounds to zero)."""
@@ -841,6 +919,11 @@ def test_span_bounds_are_inclusive_and_the_piece_budget_exact(built, version, ca
     with pytest.raises(FMICallException):
         s.doStep(currentCommunicationPoint=0.0, communicationStepSize=1.0)
     assert "would take 2e+05 gait corners in one step" in capfd.readouterr().out
+    s.freeInstance()
+    # exactly the budget, 1e5 corners, is one step (a C survivor: `<=` -> `<` there)
+    _, _, s = _initialized_slave(built, version, gait=1, gait_period=4.0)
+    s.exitInitializationMode()
+    s.doStep(currentCommunicationPoint=0.0, communicationStepSize=1e5)
     s.freeInstance()
 
 
