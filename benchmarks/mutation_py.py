@@ -23,6 +23,7 @@ from pathlib import Path
 
 from cosmic_ray.work_db import WorkDB, use_db
 from cosmic_ray.work_item import TestOutcome, WorkerOutcome, WorkResult
+from sqlalchemy.exc import OperationalError
 
 REPO = Path(__file__).resolve().parents[1]
 COSMIC_RAY = [sys.executable, "-c", "import sys; from cosmic_ray.cli import main; sys.exit(main())"]
@@ -80,7 +81,11 @@ def main() -> None:
         run = subprocess.Popen([*COSMIC_RAY, "exec", str(config), str(session)], cwd=REPO)
         while run.poll() is None:
             time.sleep(30)
-            done, survived = _progress(session, len(items) - len(keep))
+            try:  # cosmic-ray writes the session meanwhile: a read may find it locked
+                done, survived = _progress(session, len(items) - len(keep))
+            except OperationalError as e:
+                print(f"  (progress not read this time: {e.orig})", flush=True)
+                continue
             print(f"  {done} of {len(keep)} done, {survived} survived", flush=True)
         if run.returncode:
             sys.exit(f"cosmic-ray exec failed ({run.returncode})")

@@ -242,18 +242,22 @@ def optimize_stroke(
 
 def onto_limit(p: np.ndarray, bound: float) -> np.ndarray:
     """Flattened Fourier coefficients p of a stroke, scaled about the origin just enough that
-    |α_i(t)| ≤ bound for every t. The joint constraint holds only at the optimizer's nodes,
-    so a stroke pressed into a corner of the limit can overshoot between them (measured:
-    6e-5 relative); scaling repairs that at a cost of the same order in Δx instead of
-    discarding the stroke. The peak is the largest of 4·N_T samples plus M Δt²/8, the most a
-    curve with |α''| ≤ M can rise between samples Δt apart."""
-    c = p.reshape(-1, 2)
-    n = 4 * N_T
-    k = (np.arange(len(c)) + 1) // 2  # basis order [1, cos 2πt, sin 2πt, cos 4πt, …]
-    slack = (2 * np.pi * k) ** 2 @ np.abs(c) / (8 * n**2)
-    peak = np.max(np.abs(fourier_basis(len(c) // 2, np.arange(n) / n)[0] @ c), axis=0) + slack
-    worst = float(np.max(peak))
+    |α_i(t)| ≤ bound for every t (by :func:`joint_peak`). The joint constraint holds only at
+    the optimizer's nodes, so a stroke pressed into a corner of the limit can overshoot between
+    them (measured: 6e-5 relative); scaling repairs that at a cost of the same order in Δx
+    instead of discarding the stroke."""
+    worst = float(np.max(joint_peak(p.reshape(-1, 2))))
     return p * (bound / worst) if worst > bound else p
+
+
+def joint_peak(c: np.ndarray) -> np.ndarray:
+    """Upper bounds (rad) of max_t |α1(t)| and max_t |α2(t)| for Fourier coefficients c (rows
+    1, cos 2πt, sin 2πt, cos 4πt, …; columns α1, α2): the largest of 4·N_T samples plus
+    M Δt²/8, the most a curve with |α''| ≤ M can rise between samples Δt apart."""
+    n = 4 * N_T
+    k = (np.arange(len(c)) + 1) // 2  # each row's order
+    slack = (2 * np.pi * k) ** 2 @ np.abs(c) / (8 * n**2)
+    return np.max(np.abs(fourier_basis(len(c) // 2, np.arange(n) / n)[0] @ c), axis=0) + slack
 
 
 def _slsqp(fun, x0, args=(), *, jac, bounds, constraints, max_iter, restarts=5, **_):
@@ -371,16 +375,14 @@ def _bridge(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 def _fit(curve: np.ndarray, order: int, bound: float) -> np.ndarray:
     """Least-squares Fourier coefficients (flattened) of a closed polygon traversed at uniform
-    arc-length speed, scaled about the origin to stay within ±bound."""
+    arc-length speed, scaled about the origin to stay 10 × LIMIT_MARGIN (relative) inside ±bound."""
     closed = np.vstack([curve, curve[:1]])
     s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(closed, axis=0), axis=1))])
     t = np.arange(N_T) / N_T
     z = np.column_stack([np.interp(t * s[-1], s, closed[:, k]) for k in (0, 1)])
     c = np.linalg.lstsq(fourier_basis(order, t)[0], z, rcond=None)[0]
-    dense = fourier_basis(order, np.linspace(0, 1, 4 * N_T, endpoint=False))[0]
-    peak = float(np.max(np.abs(dense @ c)))
     inner = bound * (1 - 10 * LIMIT_MARGIN)
-    return (c * min(1.0, inner / peak)).ravel()
+    return (c * min(1.0, inner / float(np.max(joint_peak(c))))).ravel()
 
 
 #: a loop is pinched (a visible waist, as Tam & Hosoi's "peanut") when it leaves more than this

@@ -129,6 +129,23 @@ def test_a_stroke_over_the_limit_between_samples_is_scaled_onto_it():
     assert np.array_equal(optimal.onto_limit(inside.ravel(), bound), inside.ravel())
 
 
+def test_joint_peak_bounds_each_angle_from_above_and_tightly():
+    """joint_peak never falls below a stroke's true peak |α_i| (here sampled 200,001 times), and
+    it costs less than 1e-3 of the stroke's size Σ|c| (random strokes up to order 8)."""
+    rng = np.random.default_rng(5)
+    t = np.linspace(0, 1, 200_001)
+    for order in (1, 3, 8):
+        phi = optimal.fourier_basis(order, t)[0]
+        for _ in range(20):
+            c = (
+                rng.normal(scale=0.5, size=(2 * order + 1, 2))
+                / (1 + np.arange(2 * order + 1))[:, None]
+            )
+            true = np.max(np.abs(phi @ c), axis=0)
+            peak = optimal.joint_peak(c)
+            assert np.all(peak >= true) and np.all(peak - true < 1e-3 * np.abs(c).sum(axis=0))
+
+
 @pytest.mark.slow  # a study point's height table and stroke search
 def test_displacement_search_keeps_a_stroke_pressed_into_the_limit():
     """At link ratio 2, drag ratio 10 the best stroke within ±1.5 rad has a lobe pressed into
