@@ -12,7 +12,7 @@ import textwrap
 import pytest
 import sympy as sp
 
-from swimgeom.derivation import cache, codecheck, derive, serial
+from swimgeom.derivation import cache, codecheck, derive, serial, swimmer
 from swimgeom.derivation.numeric import evaluator_source, numeric_swimmer
 
 LOW = {"regime": "low_re", "drag_model": "rft"}
@@ -113,14 +113,22 @@ def test_planted_generated_code_does_not_run(tmp_path, monkeypatch, capsys):
     ],
     ids=["garbage", "int", "fields-missing", "payload-int", "unknown-node", "other-key"],
 )
-def test_bad_entries_heal(tmp_path, monkeypatch, capsys, content):
+def test_bad_entries_are_refused(tmp_path, monkeypatch, capsys, content):
+    """Each kind of bad entry is refused by the derivation's own reader, with a warning."""
+    monkeypatch.setenv("SWIMGEOM_CACHE", str(tmp_path))
+    entry(LOW, "low_re-rft").write_bytes(content)
+    assert cache.load("low_re-rft", LOW, swimmer._decode) is None
+    assert "ignoring invalid derivation cache entry" in capsys.readouterr().err
+
+
+def test_a_bad_entry_heals(tmp_path, monkeypatch, capsys):
+    """A refused entry is recomputed and overwritten: the next derivation reads it quietly."""
     d = derive("low_re")
     shutil.copy(entry(LOW, "low_re-rft"), tmp_path)  # a valid entry, from the session's cache
     monkeypatch.setenv("SWIMGEOM_CACHE", str(tmp_path))
     assert derive("low_re").local_connection == d.local_connection
     assert "ignoring" not in capsys.readouterr().err
-    path = entry(LOW, "low_re-rft")
-    path.write_bytes(content)
+    entry(LOW, "low_re-rft").write_bytes(b"garbage")
     again = derive("low_re")
     assert again.local_connection == d.local_connection
     assert "ignoring invalid derivation cache entry" in capsys.readouterr().err

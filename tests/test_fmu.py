@@ -1195,9 +1195,46 @@ def test_getters_follow_each_versions_state_table(built):
     s3.freeInstance()
 
 
+@pytest.mark.parametrize("gait_kind", [1, 2])
+def test_model_exchange_gait_phase_at_extreme_times(built, capfd, gait_kind):
+    """Just before a period boundary, where t/T − ⌊t/T⌋ rounds up to 1, the square is on its
+    last side (derivatives as a hair earlier, never past the corner table: a C survivor moved
+    that clamp); where the period cannot be resolved, GetDerivatives refuses as doStep does
+    (it reported a singular connection)."""
+    from ctypes import c_double
+
+    from fmpy.fmi1 import FMICallException
+    from fmpy.fmi2 import FMU2Model
+
+    md, m = fmpy_instance(built["fmi2"], FMU2Model, "m")
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    m.setupExperiment(startTime=0.0)
+    m.setInteger([vr["gait"]], [gait_kind])
+    m.setReal([vr["gait_period"]], [0.5])
+    m.enterInitializationMode()
+    m.exitInitializationMode()
+    m.enterContinuousTimeMode()
+
+    def derivatives(t):
+        m.setTime(t)
+        dx = (c_double * 5)()
+        m.getDerivatives(dx, 5)
+        return np.array(dx)
+
+    if gait_kind == 1:
+        u = -1e-300 / 0.5
+        assert u - np.floor(u) == 1.0  # the phase of t = -1e-300 rounds up to 1
+        np.testing.assert_allclose(derivatives(-1e-300), derivatives(-0.5 * 2**-30), rtol=1e-6)
+    with pytest.raises(FMICallException):
+        derivatives(1e308)
+    assert "too short to resolve at time 1e+308" in capfd.readouterr().out
+    m.freeInstance()
+
+
 def test_model_exchange_event_reports_when_it_moves_the_shape(built):
     """At a time event the shape is put back on the built-in gait; newDiscreteStates says
-    valuesOfContinuousStatesChanged exactly when that moved either joint angle."""
+    valuesOfContinuousStatesChanged exactly when that moved either joint angle (never under
+    the external gait)."""
     from ctypes import c_double
 
     from fmpy.fmi2 import FMU2Model
@@ -1222,4 +1259,18 @@ def test_model_exchange_event_reports_when_it_moves_the_shape(built):
         assert m.newDiscreteStates()[3] is True, joint
         m.enterContinuousTimeMode()
         m.setContinuousStates(x, 5)
+    m.freeInstance()
+    # the external gait's shape is the importer's state: an event never moves it (a C
+    # survivor reported a move under gait 0)
+    md, m = fmpy_instance(built["fmi2"], FMU2Model, "m")
+    m.setupExperiment(startTime=0.0)
+    m.setInteger([next(v.valueReference for v in md.modelVariables if v.name == "gait")], [0])
+    m.enterInitializationMode()
+    m.exitInitializationMode()
+    assert m.newDiscreteStates()[3] is False
+    m.enterContinuousTimeMode()
+    m.setTime(0.25)
+    m.setContinuousStates((c_double * 5)(0.3, -0.2, 0.0, 0.0, 0.0), 5)
+    m.enterEventMode()
+    assert m.newDiscreteStates()[3] is False
     m.freeInstance()

@@ -429,6 +429,7 @@ int instance_get_states(Instance *c, double x[], size_t n)
 int instance_get_derivatives(Instance *c, double dx[], size_t n)
 {
     if (state_count(c, "GetDerivatives", dx, n) != 0) return -1;
+    if (swimmer_check_gait_work(&c->data, c->data.time, 0.0, model_logger, c) != 0) return instance_fail(c);
     if (swimmer_derivatives(&c->data, dx) != 0) {
         instance_message(c, STATUS_ERROR, "GetDerivatives: the connection is singular at alpha = (%g, %g)",
                          c->data.state[0], c->data.state[1]);

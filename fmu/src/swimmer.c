@@ -141,8 +141,11 @@ static void shape_at(const SwimmerData *d, double t, const double y[5], double r
         const double u = t / T;
         double s = u - floor(u), edge; /* phase in [0, 1) (floor, not fmod: a third the cost) */
         int k;
-        if (!isfinite(s)) s = 0.0; /* invalid period or time: outputs become NaN, never UB */
-        edge = floor(4.0 * s);
+        if (!isfinite(s)) { /* t / T overflows: no phase, so no shape (NaN, as the ellipse's cos) */
+            r[0] = r[1] = rdot[0] = rdot[1] = NAN;
+            return;
+        }
+        edge = floor(4.0 * s); /* 4 where s rounds up to 1 (t just below a multiple of T) */
         k = edge >= 3.0 ? 3 : edge <= 0.0 ? 0 : (int)edge;
         r[0] = v[k][0] + (4.0 * s - k) * (v[k + 1][0] - v[k][0]);
         r[1] = v[k][1] + (4.0 * s - k) * (v[k + 1][1] - v[k][1]);
