@@ -1231,6 +1231,35 @@ def test_model_exchange_gait_phase_at_extreme_times(built, capfd, gait_kind):
     m.freeInstance()
 
 
+def test_model_exchange_refuses_a_shape_outside_the_coupled_table(built, capfd):
+    """Under the external gait the importer's shape state can leave the coupled table:
+    GetDerivatives refuses naming the table's reach (a C survivor made that path use an
+    unset connection)."""
+    from ctypes import c_double
+
+    from fmpy.fmi1 import FMICallException
+    from fmpy.fmi2 import FMU2Model
+
+    w = load_table(built["tables"][0], *fmu_build.TABLE_CASES[fmu_build.COUPLED_REGIMES[3]])
+    md, m = fmpy_instance(built["fmi2"], FMU2Model, "m")
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    m.setupExperiment(startTime=0.0)
+    m.setInteger([vr["regime"], vr["gait"]], [3, 0])
+    m.enterInitializationMode()
+    m.exitInitializationMode()
+    m.enterContinuousTimeMode()
+    dx = (c_double * 5)()
+    m.setContinuousStates((c_double * 5)(0.5 * w.half_width, 0.0, 0.0, 0.0, 0.0), 5)
+    m.getDerivatives(dx, 5)
+    assert np.isfinite(list(dx)).all()
+    m.setContinuousStates((c_double * 5)(w.half_width + 0.1, 0.0, 0.0, 0.0, 0.0), 5)
+    with pytest.raises(FMICallException):
+        m.getDerivatives(dx, 5)
+    out = capfd.readouterr().out
+    assert f"is outside regime 3's coupled table (|alpha| <= {w.half_width:.6g} rad)" in out, out
+    m.freeInstance()
+
+
 def test_model_exchange_event_reports_when_it_moves_the_shape(built):
     """At a time event the shape is put back on the built-in gait; newDiscreteStates says
     valuesOfContinuousStatesChanged exactly when that moved either joint angle (never under

@@ -431,8 +431,15 @@ int instance_get_derivatives(Instance *c, double dx[], size_t n)
     if (state_count(c, "GetDerivatives", dx, n) != 0) return -1;
     if (swimmer_check_gait_work(&c->data, c->data.time, 0.0, model_logger, c) != 0) return instance_fail(c);
     if (swimmer_derivatives(&c->data, dx) != 0) {
-        instance_message(c, STATUS_ERROR, "GetDerivatives: the connection is singular at alpha = (%g, %g)",
-                         c->data.state[0], c->data.state[1]);
+        const int k = swimmer_coupled_table(&c->data);
+        if (k >= 0) /* the external gait's shape left the table (built-in gaits are checked) */
+            instance_message(c, STATUS_ERROR,
+                             "GetDerivatives: alpha = (%g, %g) is outside regime %d's coupled table "
+                             "(|alpha| <= %.6g rad)", c->data.state[0], c->data.state[1], c->data.regime,
+                             COUPLED_HALF_WIDTH[k]);
+        else
+            instance_message(c, STATUS_ERROR, "GetDerivatives: the connection is singular at alpha = (%g, %g)",
+                             c->data.state[0], c->data.state[1]);
         return instance_fail(c);
     }
     return 0;
