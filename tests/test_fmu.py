@@ -1272,13 +1272,15 @@ def test_model_exchange_event_reports_when_it_moves_the_shape(built):
     m.setupExperiment(startTime=0.0)
     m.enterInitializationMode()
     m.exitInitializationMode()
-    assert m.newDiscreteStates()[3] is False  # initialization already put it on the gait
+    # initialization already put it on the gait; the next event is the next corner (a C
+    # survivor scheduled one every eighth period)
+    assert m.newDiscreteStates()[3:] == (False, True, 0.25)
     m.enterContinuousTimeMode()
     m.setTime(0.25)  # the square's second corner, (a, −a): the two joints differ there
     x = (c_double * 5)(1.0, -1.0, 0.0, 0.0, 0.0)
     m.setContinuousStates(x, 5)
     m.enterEventMode()
-    assert m.newDiscreteStates()[3] is False  # on the gait: nothing moved
+    assert m.newDiscreteStates()[3:] == (False, True, 0.5)  # on the gait: nothing moved
     m.enterContinuousTimeMode()
     for joint in (0, 1):
         off = (c_double * 5)(*x)
@@ -1301,5 +1303,5 @@ def test_model_exchange_event_reports_when_it_moves_the_shape(built):
     m.setTime(0.25)
     m.setContinuousStates((c_double * 5)(0.3, -0.2, 0.0, 0.0, 0.0), 5)
     m.enterEventMode()
-    assert m.newDiscreteStates()[3] is False
+    assert m.newDiscreteStates()[3:5] == (False, False)  # nothing moved, no event ahead
     m.freeInstance()
