@@ -78,14 +78,17 @@ def inspect(args: argparse.Namespace) -> int:
     if resolve(args.regime, **params)["hydrodynamics"] != "paper":
         return _inspect_numeric(args, resolve(args.regime, **params))
 
+    if args.at is not None:  # numbers: the generated numpy evaluator, never the decoded SymPy
+        from .numeric import numeric_swimmer
+
+        a = numeric_swimmer(args.regime, **params).connection(*args.at)
+        print(json.dumps({"A": (a + 0.0).tolist()}))  # + 0.0: no "-0.0"
+        return 0
+
     from .swimmer import COLUMNS, ROWS, derive, entry_index
 
     args.format = args.format or "pretty"
     d = derive(args.regime, **params)  # validates every name and value first
-    if args.at is not None:
-        a = d.numeric().connection(*args.at)
-        print(json.dumps({"A": (a + 0.0).tolist()}))  # + 0.0: no "-0.0"
-        return 0
     # substitute only the symbols the given parameters determine; the rest stay symbolic
     given = {n for name in params for n in DETERMINES[name]}
     values = {s: v for s, v in d.parameter_values().items() if s.name in given}

@@ -37,11 +37,12 @@ def derivation_cache(request, tmp_path_factory):
 
 @pytest.fixture(scope="session")
 def models(derivation_cache):
-    """Numeric swimmers with default parameters, by name."""
-    from swimgeom.derivation import derive
+    """Numeric swimmers with default parameters, by name (the generated numpy evaluators, read
+    without decoding the SymPy derivations: the same models as ``derive(...).numeric()``)."""
+    from swimgeom.derivation.numeric import numeric_swimmer
 
     return {
-        "low_re": derive("low_re").numeric(),
-        "high_re": derive("high_re").numeric(),
-        "high_re_pf": derive("high_re", added_mass="potential_flow").numeric(),
+        "low_re": numeric_swimmer("low_re"),
+        "high_re": numeric_swimmer("high_re"),
+        "high_re_pf": numeric_swimmer("high_re", added_mass="potential_flow"),
     }

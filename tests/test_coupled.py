@@ -136,8 +136,14 @@ def test_reflection_symmetries(coupled):
 
 @pytest.mark.parametrize(
     "geometry",
-    [{}, {"aspect_ratio": 30.0, "joint_gap": 0.05}],
-    ids=["default", "slender-narrow-gap"],
+    [
+        pytest.param({}, id="default"),
+        pytest.param(  # a long convergence check: the fast set keeps the default's
+            {"aspect_ratio": 30.0, "joint_gap": 0.05},
+            id="slender-narrow-gap",
+            marks=pytest.mark.slow,
+        ),
+    ],
 )
 def test_automatic_resolution_meets_its_accuracy(geometry):
     """The automatic resolution's A and ∂A agree with a much finer solve to 1e-8 (the issue's

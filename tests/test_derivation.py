@@ -247,7 +247,7 @@ def test_bad_input_is_named():
     with pytest.raises(ParameterError, match="aspect_ratio"):
         derive("high_re", aspect_ratio=1)
     with pytest.raises(ParameterError, match="length"):
-        derive("high_re").numeric(length=float("nan"))
+        derive("low_re").numeric(length=float("nan"))
     with pytest.raises(ParameterError, match="added_mass"):
         derive("high_re", added_mass="huge")
     with pytest.raises(ValueError, match="finite"):

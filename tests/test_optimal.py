@@ -129,20 +129,37 @@ def test_a_stroke_over_the_limit_between_samples_is_scaled_onto_it():
     assert np.array_equal(optimal.onto_limit(inside.ravel(), bound), inside.ravel())
 
 
+def _true_peak(c: np.ndarray, n: int = 4096) -> np.ndarray:
+    """max_t |α_i(t)| of Fourier coefficients c: the best of n samples, polished by Brent."""
+    from scipy.optimize import minimize_scalar
+
+    order = len(c) // 2
+
+    def minus_abs(s, column):
+        return -abs(optimal.fourier_basis(order, np.array([s]))[0] @ column)[0]
+
+    t = np.arange(n) / n
+    alpha = np.abs(optimal.fourier_basis(order, t)[0] @ c)
+    peaks = []
+    for i in (0, 1):
+        k = int(np.argmax(alpha[:, i]))
+        bounds = (t[k] - 1 / n, t[k] + 1 / n)
+        res = minimize_scalar(
+            minus_abs, bounds=bounds, args=(c[:, i],), method="bounded", options={"xatol": 1e-12}
+        )
+        peaks.append(max(-res.fun, alpha[k, i]))
+    return np.array(peaks)
+
+
 def test_joint_peak_bounds_each_angle_from_above_and_tightly():
-    """joint_peak never falls below a stroke's true peak |α_i| (here sampled 200,001 times), and
-    it costs less than 1e-3 of the stroke's size Σ|c| (random strokes up to order 8)."""
+    """joint_peak never falls below a stroke's true peak |α_i|, and it costs less than 1e-3 of
+    the stroke's size Σ|c| (random strokes up to order 8)."""
     rng = np.random.default_rng(5)
-    t = np.linspace(0, 1, 200_001)
     for order in (1, 3, 8):
-        phi = optimal.fourier_basis(order, t)[0]
+        scale = 0.5 / (1 + np.arange(2 * order + 1))[:, None]
         for _ in range(20):
-            c = (
-                rng.normal(scale=0.5, size=(2 * order + 1, 2))
-                / (1 + np.arange(2 * order + 1))[:, None]
-            )
-            true = np.max(np.abs(phi @ c), axis=0)
-            peak = optimal.joint_peak(c)
+            c = rng.normal(size=(2 * order + 1, 2)) * scale
+            true, peak = _true_peak(c), optimal.joint_peak(c)
             assert np.all(peak >= true) and np.all(peak - true < 1e-3 * np.abs(c).sum(axis=0))
 
 
