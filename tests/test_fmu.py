@@ -91,14 +91,36 @@ def test_rebuild_gives_identical_bytes(built, tmp_path):
         assert path.read_bytes() == built[version].read_bytes(), version
 
 
+@pytest.fixture(scope="module", autouse=True)
+def _unzip_root(tmp_path_factory):
+    """Where fmpy_instance unzips: pytest's own temporary folder, which it prunes (fmpy's
+    extract() makes a /tmp folder per call and never removes it: the mutation runs filled
+    the disk with 25,000 of them)."""
+    global _UNZIP_ROOT
+    _UNZIP_ROOT = tmp_path_factory.mktemp("unzipped")
+    yield
+
+
+_UNZIP_ROOT: Path | None = None
+
+
+def unzipped(fmu: Path) -> str:
+    """A fresh folder holding the unzipped FMU (each instance loads its own binary)."""
+    import tempfile
+
+    from fmpy import extract
+
+    return extract(str(fmu), unzipdir=tempfile.mkdtemp(dir=_UNZIP_ROOT))
+
+
 def fmpy_instance(fmu: Path, cls, name: str):
     """(model description, instantiated fmpy wrapper) of one of our FMUs; cls e.g. FMU2Model."""
-    from fmpy import extract, read_model_description
+    from fmpy import read_model_description
 
     md = read_model_description(str(fmu))
     instance = cls(
         guid=md.guid,
-        unzipDirectory=extract(str(fmu)),
+        unzipDirectory=unzipped(fmu),
         modelIdentifier="ThreeLinkSwimmer",
         instanceName=name,
     )
@@ -368,11 +390,11 @@ def test_rebuild_from_sources(built, version, tmp_path):
 
 
 def test_instances_are_independent(built):
-    from fmpy import extract, read_model_description
+    from fmpy import read_model_description
     from fmpy.fmi2 import FMU2Slave
 
     md = read_model_description(str(built["fmi2"]))
-    where = extract(str(built["fmi2"]))
+    where = unzipped(built["fmi2"])
     vr = {v.name: v.valueReference for v in md.modelVariables}
     slaves = []
     for regime in (1, 2):
@@ -1126,6 +1148,22 @@ def test_every_fmu_variant_matches_python(built, version, variant):
     np.testing.assert_allclose(got, _python_reference(values, start), atol=1e-9)
     off_table = values.get("aspect_ratio", 10.0) != 10.0 or values.get("link_ratio", 1.0) != 1.0
     assert np.isnan(r["x_opt"][-1]) == off_table
+
+
+def test_fmu_is_exact_along_a_nearly_straight_path(built):
+    """Shape rates that differ by 2e-8 along the diagonal α1 = α2, where the swimmer only
+    drifts sideways: each step turns by less than 1e-8 rad, the SE(2) exponential's
+    small-angle branch. The x drift (2e-9) and the turn (6e-10) that the asymmetry makes
+    are exact to 1e-6 relative (a C survivor, b = θ/2 → 2θ there, was off by 3e-4)."""
+    values = {"regime": 2, "gait": 0, "alpha1_start": 0.4, "alpha2_start": 0.4}
+    values.update(alpha1_dot=1.0, alpha2_dot=1.0 + 2e-8)
+    r = fmpy.simulate_fmu(
+        str(built["fmi2"]), start_values=values, stop_time=1.0, fmi_type="CoSimulation"
+    )
+    got = np.array([r[k][-1] for k in ("x", "y", "theta")])
+    ref = _python_reference(values, 0.0)
+    assert 1e-9 < abs(ref[0]) < 1e-8 and 1e-10 < abs(ref[2]) < 1e-9
+    np.testing.assert_allclose(got, ref, rtol=1e-6)
 
 
 def test_fmu_tolerance_is_honoured(built):
