@@ -806,6 +806,22 @@ def test_gait_period_resolution_is_relative_to_the_time(built, capfd):
 
 
 @pytest.mark.parametrize("version", ["fmi2", "fmi3"])
+def test_a_bad_step_size_is_refused(built, version, capfd):
+    """doStep with a negative, infinite or NaN step size is refused with a message, under the
+    external gait too (C survivors: the check's `||` -> `&&` took an infinite step, and
+    `return -1` -> `-0` after its message let time run backwards)."""
+    from fmpy.fmi1 import FMICallException
+
+    for h in (-0.1, float("inf"), float("nan")):
+        _, _, s = _initialized_slave(built, version, gait=0, alpha1_dot=0.5)
+        s.exitInitializationMode()
+        with pytest.raises(FMICallException):
+            s.doStep(currentCommunicationPoint=0.0, communicationStepSize=h)
+        assert "Communication step size must be finite and >= 0" in capfd.readouterr().out, h
+        s.freeInstance()
+
+
+@pytest.mark.parametrize("version", ["fmi2", "fmi3"])
 def test_tolerance_rule_is_the_python_one(built, version, capfd):
     """tolerance 1e-300 was accepted by the FMU (its error estimate rounds to zero)."""
     from fmpy.fmi1 import FMICallException
