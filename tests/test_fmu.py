@@ -289,6 +289,43 @@ def test_a_design_matches_its_table_to_1e_12_relative(built, capfd, regime, name
             assert said + given in out, out
 
 
+@pytest.mark.parametrize("regime", [3, 4])
+def test_external_gait_steps_stay_in_the_coupled_table(built, capfd, regime):
+    """Under the external gait a step whose shape would leave the coupled table is refused
+    before integrating, naming the table, for either joint; a step ending on its edge is
+    taken (C survivors: every part of that check)."""
+    from fmpy.fmi1 import FMICallException
+
+    case = fmu_build.COUPLED_REGIMES[regime]
+    w = load_table(built["tables"][regime - 3], *fmu_build.TABLE_CASES[case]).half_width
+    for joint in ("alpha1", "alpha2"):
+        start = {f"{joint}_start": w - 0.5, f"{joint}_dot": 1.0}
+        md, vr, s = _initialized_slave(built, "fmi2", regime=regime, gait=0, **start)
+        s.exitInitializationMode()
+        s.doStep(currentCommunicationPoint=0.0, communicationStepSize=0.5)  # to the edge
+        assert s.getReal([vr[joint]]) == [(w - 0.5) + 1.0 * 0.5] == [w]
+        assert np.isfinite(s.getReal([vr["x"]])[0])
+        capfd.readouterr()
+        with pytest.raises(FMICallException):
+            s.doStep(currentCommunicationPoint=0.5, communicationStepSize=0.5)
+        out = capfd.readouterr().out
+        assert f"would leave the coupled connection's table |alpha| <= {w:.6g} rad" in out, out
+        s.freeInstance()
+
+
+@pytest.mark.parametrize("regime", [3, 4])
+def test_external_gait_off_the_coupled_design_still_moves_the_shape(built, regime):
+    """A design the coupled table does not cover gives NaN motion, but the external gait's
+    shape still follows its inputs (C survivors: that branch's shape update)."""
+    values = {"alpha1_start": 0.1, "alpha1_dot": 0.5, "alpha2_dot": -0.25}
+    md, vr, s = _initialized_slave(built, "fmi2", regime=regime, gait=0, link_ratio=1.5, **values)
+    s.exitInitializationMode()
+    s.doStep(currentCommunicationPoint=0.0, communicationStepSize=0.5)
+    got = s.getReal([vr[k] for k in ("alpha1", "alpha2", "x", "y", "theta")])
+    assert got[:2] == [0.1 + 0.5 * 0.5, -0.25 * 0.5] and np.isnan(got[2:]).all()
+    s.freeInstance()
+
+
 def test_tables_for_another_swimmer(built, tmp_path, capfd):
     """A pipeline run with drag_ratio = 3 and length 2 builds an FMU whose defaults match its
     tables; for another drag ratio the optimized frame is NaN with a warning, never stale."""
