@@ -10,11 +10,11 @@ is restored after every mutant, also on Ctrl-C or SIGTERM. The tests' Python-mad
 run, in a folder named by $SWIMGEOM_FMU_TEST_INPUTS, and with ccache installed
 (Debian: /usr/lib/ccache) only swimmer.c is compiled again. --shard K/N runs every N-th
 mutant from the K-th, so N clones of the repository can share the work (each mutates its own
-swimmer.c); --lines A-B keeps the mutants on those lines (to resume a run, or recheck
+swimmer.c); --lines A-B,C,D- keeps the mutants on those lines (to resume a run, or recheck
 survivors). The tests run in a kill-first order: a test that killed a mutant moves to the front
 for the next ones (with -x a killed mutant then usually costs one FMU build and one test).
 
-    uv run python benchmarks/mutation_c.py [--sample N] [--seed S] [--shard K/N] [--lines A-B]
+    uv run python benchmarks/mutation_c.py [--sample N] [--seed S] [--shard K/N] [--lines A-B,C]
                                            [--tests PYTEST_K]
 """
 
@@ -123,7 +123,7 @@ def main() -> None:
     p.add_argument("--sample", type=int, default=0, help="random mutants to run (0: all)")
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--shard", default="1/1", help="K/N: every N-th mutant, from the K-th")
-    p.add_argument("--lines", default="1-", help="A-B, A- or A: mutants on those lines only")
+    p.add_argument("--lines", default="1-", help="A-B, A- or A, comma-separated: those lines only")
     p.add_argument("--tests", default=DEFAULT_TESTS, help="pytest -k expression")
     p.add_argument(
         "--timeout", type=float, help="seconds per mutant (default: 4 × the unmutated run's)"
@@ -133,15 +133,19 @@ def main() -> None:
     k, _, n = args.shard.partition("/")
     if not (k.isdigit() and n.isdigit() and 1 <= int(k) <= int(n)):
         p.error(f"--shard {args.shard!r}: expected K/N with 1 <= K <= N")
-    first, dash, last = args.lines.partition("-")
-    if not (first.isdigit() and (last.isdigit() or not last)):
-        p.error(f"--lines {args.lines!r}: expected A-B, A- or A (line numbers)")
-    last = int(last) if last else int(first) if not dash else None
+    spans = []
+    for part in args.lines.split(","):
+        first, dash, last = part.partition("-")
+        if not (first.isdigit() and (last.isdigit() or not last)):
+            p.error(
+                f"--lines {args.lines!r}: expected A-B, A- or A (line numbers), comma-separated"
+            )
+        spans.append((int(first), int(last) if last else int(first) if not dash else None))
     original = SOURCE.read_text()
 
     def on_lines(mutant: tuple[int, int, str, str]) -> bool:
         line = original.count("\n", 0, mutant[0]) + 1
-        return int(first) <= line and (last is None or line <= last)
+        return any(a <= line and (b is None or line <= b) for a, b in spans)
 
     todo = [m for m in mutants(original) if on_lines(m)]
     if args.sample:
