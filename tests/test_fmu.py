@@ -321,9 +321,26 @@ def test_external_gait_off_the_coupled_design_still_moves_the_shape(built, regim
     md, vr, s = _initialized_slave(built, "fmi2", regime=regime, gait=0, link_ratio=1.5, **values)
     s.exitInitializationMode()
     s.doStep(currentCommunicationPoint=0.0, communicationStepSize=0.5)
-    got = s.getReal([vr[k] for k in ("alpha1", "alpha2", "x", "y", "theta")])
+    outputs = ("alpha1", "alpha2", "x", "y", "theta", "xi_x", "xi_y", "xi_theta")
+    got = s.getReal([vr[k] for k in outputs])
     assert got[:2] == [0.1 + 0.5 * 0.5, -0.25 * 0.5] and np.isnan(got[2:]).all()
     s.freeInstance()
+    # model exchange: the shape rates are the inputs, the motion's are NaN
+    from ctypes import c_double
+
+    from fmpy.fmi2 import FMU2Model
+
+    md, m = fmpy_instance(built["fmi2"], FMU2Model, "m")
+    m.setupExperiment(startTime=0.0)
+    m.setInteger([vr["regime"], vr["gait"]], [regime, 0])
+    m.setReal([vr[k] for k in ("link_ratio", *values)], [1.5, *values.values()])
+    m.enterInitializationMode()
+    m.exitInitializationMode()
+    m.enterContinuousTimeMode()
+    dx = (c_double * 5)()
+    m.getDerivatives(dx, 5)
+    assert list(dx)[:2] == [0.5, -0.25] and np.isnan(list(dx)[2:]).all()
+    m.freeInstance()
 
 
 def test_tables_for_another_swimmer(built, tmp_path, capfd):
@@ -348,6 +365,22 @@ def test_tables_for_another_swimmer(built, tmp_path, capfd):
     other = checks.simulate_purcell(fmi2, 1, 1.0, drag_ratio=2.0)
     assert np.isfinite(other["x"]) and np.isnan([other[k] for k in ("x_opt", "theta_opt")]).all()
     assert "optimized-frame table is for drag_ratio = 3, not 2" in capfd.readouterr().out
+
+
+def test_optimized_frame_at_a_general_shape_and_length(built):
+    """The optimized-frame outputs at a shape with no symmetry, for a swimmer of length 2 and
+    a turned, shifted pose: the tables' β (for length 1) scaled in x, y only (C survivors:
+    which components are scaled)."""
+    values = {"regime": 1, "gait": 0, "alpha1_start": 0.3, "alpha2_start": -0.2, "length": 2.0}
+    values.update(x_start=0.1, y_start=-0.3, theta_start=0.4)
+    _, vr, s = _initialized_slave(built, "fmi2", **values)
+    s.exitInitializationMode()
+    got = s.getReal([vr[k] for k in ("x_opt", "y_opt", "theta_opt")])
+    s.freeInstance()
+    beta = formats.load_coordinates(built["coords"][0], "low_re", {}).frame(0.3, -0.2)[0]
+    assert np.all(np.abs(beta) > 1e-3)  # every component matters here
+    expected = se2.compose(np.array([0.1, -0.3, 0.4]), beta * [2.0, 2.0, 1.0])
+    np.testing.assert_allclose(got, expected, atol=1e-6)
 
 
 def test_build_refuses_tables_in_the_wrong_order(built, tmp_path):
@@ -655,6 +688,34 @@ def test_model_exchange_in_fmpy_matches_python(built, version, regime):
     got = [float(r[k][-1]) for k in ("x", "y", "theta")]
     np.testing.assert_allclose(got, python_displacement(checks.REGIMES[regime]), atol=1e-7)
     assert [r["alpha1"][-1], r["alpha2"][-1]] == pytest.approx([1.0, 1.0], abs=1e-12)
+
+
+def test_model_exchange_ellipse_matches_python(built):
+    """Model exchange on the ellipse gait from a turned start pose: the pose, the joint angles
+    (integrated from the FMU's shape rates) and the body velocity outputs ξ = −A(r) ṙ match
+    the Python model (C survivors: the angles' rates, the world y rate, ξ never compared)."""
+    values, start = FMU_VARIANTS["high-ellipse-phase"]
+    period = values["gait_period"]
+    r = fmpy.simulate_fmu(
+        str(built["fmi2"]),
+        fmi_type="ModelExchange",
+        start_values=values,
+        start_time=start,
+        stop_time=start + period,
+        output_interval=period / 50,
+        relative_tolerance=1e-10,
+    )
+    got = [float(r[k][-1]) for k in ("x", "y", "theta")]
+    np.testing.assert_allclose(got, _python_reference(values, start), atol=1e-7)
+    w, t = 2 * np.pi / period, float(r["time"][-1])
+    a1, a2, phase = (
+        values[k] for k in ("ellipse_amplitude1", "ellipse_amplitude2", "ellipse_phase")
+    )
+    shape = np.array([a1 * np.cos(w * t), a2 * np.cos(w * t - phase)])
+    rate = np.array([-w * a1 * np.sin(w * t), -w * a2 * np.sin(w * t - phase)])
+    np.testing.assert_allclose([r["alpha1"][-1], r["alpha2"][-1]], shape, atol=1e-7)
+    xi = numeric_swimmer("high_re").body_velocity(*shape, *rate)
+    np.testing.assert_allclose([r[f"xi_{k}"][-1] for k in ("x", "y", "theta")], xi, atol=1e-12)
 
 
 def test_model_exchange_rejects_misuse(built):

@@ -493,21 +493,21 @@ int swimmer_frame_table_matches(const SwimmerData *d, const char **name, double 
     return same(here, table);
 }
 
-int swimmer_outputs(const SwimmerData *d, double xi[3], double opt[3])
+void swimmer_outputs(const SwimmerData *d, double xi[3], double opt[3])
 {
     double beta[3];
     /* beta tables: low Re, high Re (paper), high Re (potential flow), then one per coupled regime */
     const int table = d->regime == 1 ? 0 : d->regime >= 3 ? d->regime : (d->added_mass == 1 ? 1 : 2);
-    int i, ok = swimmer_coupled_design_matches(d, NULL, NULL, NULL) ? xi_at(d, d->time, d->state, xi, NULL) : -1;
-    if (ok != 0) xi[0] = xi[1] = xi[2] = NAN;
+    int i;
+    if (!swimmer_coupled_design_matches(d, NULL, NULL, NULL) || xi_at(d, d->time, d->state, xi, NULL) != 0)
+        xi[0] = xi[1] = xi[2] = NAN;
     if (!swimmer_frame_table_matches(d, NULL, NULL, NULL) ||
         beta_table_eval(table, d->state[0], d->state[1], beta) != 0) {
         opt[0] = opt[1] = opt[2] = NAN;
-        return -1;
+        return;
     }
     for (i = 0; i < 2; ++i) beta[i] *= d->length; /* tables are for total length 1 */
     opt[0] = d->state[2] + cos(d->state[4]) * beta[0] - sin(d->state[4]) * beta[1];
     opt[1] = d->state[3] + sin(d->state[4]) * beta[0] + cos(d->state[4]) * beta[1];
     opt[2] = d->state[4] + beta[2];
-    return ok;
 }

@@ -69,9 +69,10 @@ int swimmer_event(SwimmerData *d, int *next_defined, double *next, swimmer_logge
 /* 0 if a built-in gait's pieces over [t, t + h] are resolvable and few enough for one step,
  * else logs a message naming gait_period and returns -1. */
 int swimmer_check_gait_work(const SwimmerData *d, double t, double h, swimmer_logger log, void *env);
-/* Outputs at the current state: xi[3], and the optimized frame pose opt[3]. Returns 0/-1.
- * opt is NaN when the embedded optimized-frame table is for another swimmer (see below). */
-int swimmer_outputs(const SwimmerData *d, double xi[3], double opt[3]);
+/* Outputs at the current state: xi[3] (NaN where the connection is not defined), and the
+ * optimized frame pose opt[3], NaN when the embedded optimized-frame table is for another
+ * swimmer (see below). */
+void swimmer_outputs(const SwimmerData *d, double xi[3], double opt[3]);
 /* 1 if the optimized-frame table of the regime was computed for this link ratio and drag ratio
  * (regime 1) or aspect ratio (2; 3, 4: their coupled design); *name, *value and *table_value
  * (each may be NULL) say which parameter, its value here and the value the table is for. */
