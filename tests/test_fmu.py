@@ -310,6 +310,7 @@ def test_external_gait_steps_stay_in_the_coupled_table(built, capfd, regime):
             s.doStep(currentCommunicationPoint=0.5, communicationStepSize=0.5)
         out = capfd.readouterr().out
         assert f"would leave the coupled connection's table |alpha| <= {w:.6g} rad" in out, out
+        assert "Integration failed" not in out  # refused before integrating, not during
         s.freeInstance()
 
 
@@ -915,7 +916,8 @@ def test_a_bad_step_size_is_refused(built, version, capfd):
         s.exitInitializationMode()
         with pytest.raises(FMICallException):
             s.doStep(currentCommunicationPoint=0.0, communicationStepSize=h)
-        assert "Communication step size must be finite and >= 0" in capfd.readouterr().out, h
+        out = capfd.readouterr().out  # logged as an error (a C survivor logged it as OK)
+        assert "[ERROR] Communication step size must be finite and >= 0" in out, (h, out)
         s.freeInstance()
 
 
