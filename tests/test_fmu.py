@@ -865,6 +865,16 @@ def test_tiny_gait_period_in_model_exchange_is_refused(built, capfd):
         m.exitInitializationMode()
     assert "gait_period = 1e-300 is too short to resolve at time 0.3" in capfd.readouterr().out
     m.freeInstance()
+    # a short period that resolves is fine: an event covers no time, so no piece budget (a C
+    # survivor counted one time unit there, refusing periods below 4e-5)
+    md, m = fmpy_instance(built["fmi2"], FMU2Model, "m")
+    m.setupExperiment(startTime=0.0)
+    m.setInteger([vr["gait"]], [1])
+    m.setReal([vr["gait_period"]], [1e-5])
+    m.enterInitializationMode()
+    m.exitInitializationMode()
+    assert m.newDiscreteStates()[4:] == (True, 2.5e-6)
+    m.freeInstance()
 
 
 def test_gait_period_resolution_is_relative_to_the_time(built, capfd):
