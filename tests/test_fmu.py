@@ -916,9 +916,9 @@ def test_gait_period_resolution_is_relative_to_the_time(built, capfd):
 
 @pytest.mark.parametrize("version", ["fmi2", "fmi3"])
 def test_a_bad_step_size_is_refused(built, version, capfd):
-    """doStep with a negative, infinite or NaN step size is refused with a message, under the
-    external gait too (C survivors: the check's `||` -> `&&` took an infinite step, and
-    `return -1` -> `-0` after its message let time run backwards)."""
+    """doStep with a negative, infinite or NaN step size is refused with a message, and one of
+    zero is taken, under the external gait (C survivors: the check's `||` -> `&&` took an
+    infinite step, `return -1` -> `-0` after its message let time run backwards)."""
     from fmpy.fmi1 import FMICallException
 
     for h in (-0.1, float("inf"), float("nan")):
@@ -929,6 +929,14 @@ def test_a_bad_step_size_is_refused(built, version, capfd):
         out = capfd.readouterr().out  # logged as an error (a C survivor logged it as OK)
         assert "[ERROR] Communication step size must be finite and >= 0" in out, (h, out)
         s.freeInstance()
+    # a step of zero is one (a C survivor refused it): nothing moves
+    md, vr, s = _initialized_slave(built, version, gait=0, alpha1_dot=0.5)
+    s.exitInitializationMode()
+    get = s.getReal if version == "fmi2" else s.getFloat64
+    before = get([vr[k] for k in ("alpha1", "x", "theta")])
+    s.doStep(currentCommunicationPoint=0.0, communicationStepSize=0.0)
+    assert get([vr[k] for k in ("alpha1", "x", "theta")]) == before
+    s.freeInstance()
 
 
 @pytest.mark.parametrize("version", ["fmi2", "fmi3"])
