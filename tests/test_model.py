@@ -251,3 +251,24 @@ def test_paper_claims_low_re(models, coords):
     assert s["max_rel_error_bvi_original"] > 0.5  # the original-coordinate BVI is far off
     assert 1.0 < s["sampled_peak_amplitude"] < 1.75  # exact peak and reversal: test_purcell
     assert rows[-1]["dx"] < 0 < rows[0]["dx"]
+
+
+def test_grid_refuses_what_is_not_a_grid():
+    """A grid needs an integer ≥ 3 of points per axis and a finite positive half width; its
+    values and the height functions' are read-only (cosmic-ray survivors: every part of that
+    check, and `frozen`)."""
+    import dataclasses
+
+    for points in (2, 3.5, -3, 0):
+        with pytest.raises(ValueError, match=rf"integer ≥ 3, got {points!r}"):
+            Grid(points)
+    for width in (0.0, -1.0, float("nan"), float("inf"), -float("inf")):
+        with pytest.raises(ValueError, match="positive number of radians"):
+            Grid(5, width)
+    grid = Grid(3, 1e-300)  # the smallest of each is a grid
+    assert grid.axis.tolist() == [-1e-300, 0.0, 1e-300] and Grid(4.0).points == 4.0
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        grid.points = 5
+    h = original(derive("low_re").numeric(), 0.3, 0.2)
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        h.curl = None
