@@ -329,13 +329,7 @@ def test_external_gait_off_the_coupled_design_still_moves_the_shape(built, regim
     # model exchange: the shape rates are the inputs, the motion's are NaN
     from ctypes import c_double
 
-    from fmpy.fmi2 import FMU2Model
-
-    md, m = fmpy_instance(built["fmi2"], FMU2Model, "m")
-    m.setupExperiment(startTime=0.0)
-    m.setInteger([vr["regime"], vr["gait"]], [regime, 0])
-    m.setReal([vr[k] for k in ("link_ratio", *values)], [1.5, *values.values()])
-    m.enterInitializationMode()
+    _, _, m = _initialized_model(built, regime=regime, gait=0, link_ratio=1.5, **values)
     m.exitInitializationMode()
     m.enterContinuousTimeMode()
     dx = (c_double * 5)()
@@ -809,11 +803,24 @@ def test_fmi3_rejects_misuse(built):
 
 
 def _initialized_slave(built, version: str, start_time: float = 0.0, **values):
-    """An fmpy co-simulation instance of our FMU, initialized with integer/real ``values``."""
+    """An fmpy co-simulation instance of our FMU in initialization mode, with integer/real
+    ``values`` set."""
     from fmpy.fmi2 import FMU2Slave
     from fmpy.fmi3 import FMU3Slave
 
-    md, s = fmpy_instance(built[version], FMU2Slave if version == "fmi2" else FMU3Slave, "s")
+    cls = FMU2Slave if version == "fmi2" else FMU3Slave
+    return _initialized(built[version], cls, version, start_time, values)
+
+
+def _initialized_model(built, start_time: float = 0.0, **values):
+    """The same for an fmpy FMI 2 model-exchange instance."""
+    from fmpy.fmi2 import FMU2Model
+
+    return _initialized(built["fmi2"], FMU2Model, "fmi2", start_time, values)
+
+
+def _initialized(fmu: Path, cls, version: str, start_time: float, values: dict):
+    md, s = fmpy_instance(fmu, cls, "s")
     vr = {v.name: v.valueReference for v in md.modelVariables}
     ints = {k: v for k, v in values.items() if isinstance(v, int)}
     reals = {k: v for k, v in values.items() if not isinstance(v, int)}
@@ -853,25 +860,15 @@ def test_tiny_gait_period_is_refused_not_spun(built, version, period, start, cap
 
 def test_tiny_gait_period_in_model_exchange_is_refused(built, capfd):
     from fmpy.fmi1 import FMICallException
-    from fmpy.fmi2 import FMU2Model
 
-    md, m = fmpy_instance(built["fmi2"], FMU2Model, "m")
-    vr = {v.name: v.valueReference for v in md.modelVariables}
-    m.setupExperiment(startTime=0.3)
-    m.setInteger([vr["gait"]], [1])
-    m.setReal([vr["gait_period"]], [1e-300])
-    m.enterInitializationMode()
+    _, _, m = _initialized_model(built, 0.3, gait=1, gait_period=1e-300)
     with pytest.raises(FMICallException):
         m.exitInitializationMode()
     assert "gait_period = 1e-300 is too short to resolve at time 0.3" in capfd.readouterr().out
     m.freeInstance()
     # a short period that resolves is fine: an event covers no time, so no piece budget (a C
     # survivor counted one time unit there, refusing periods below 4e-5)
-    md, m = fmpy_instance(built["fmi2"], FMU2Model, "m")
-    m.setupExperiment(startTime=0.0)
-    m.setInteger([vr["gait"]], [1])
-    m.setReal([vr["gait_period"]], [1e-5])
-    m.enterInitializationMode()
+    _, _, m = _initialized_model(built, gait=1, gait_period=1e-5)
     m.exitInitializationMode()
     assert m.newDiscreteStates()[4:] == (True, 2.5e-6)
     m.freeInstance()
@@ -1376,14 +1373,8 @@ def test_model_exchange_gait_phase_at_extreme_times(built, capfd, gait_kind):
     from ctypes import c_double
 
     from fmpy.fmi1 import FMICallException
-    from fmpy.fmi2 import FMU2Model
 
-    md, m = fmpy_instance(built["fmi2"], FMU2Model, "m")
-    vr = {v.name: v.valueReference for v in md.modelVariables}
-    m.setupExperiment(startTime=0.0)
-    m.setInteger([vr["gait"]], [gait_kind])
-    m.setReal([vr["gait_period"]], [0.5])
-    m.enterInitializationMode()
+    _, _, m = _initialized_model(built, gait=gait_kind, gait_period=0.5)
     m.exitInitializationMode()
     m.enterContinuousTimeMode()
 
@@ -1410,14 +1401,9 @@ def test_model_exchange_refuses_a_shape_outside_the_coupled_table(built, capfd):
     from ctypes import c_double
 
     from fmpy.fmi1 import FMICallException
-    from fmpy.fmi2 import FMU2Model
 
     w = load_table(built["tables"][0], *fmu_build.TABLE_CASES[fmu_build.COUPLED_REGIMES[3]])
-    md, m = fmpy_instance(built["fmi2"], FMU2Model, "m")
-    vr = {v.name: v.valueReference for v in md.modelVariables}
-    m.setupExperiment(startTime=0.0)
-    m.setInteger([vr["regime"], vr["gait"]], [3, 0])
-    m.enterInitializationMode()
+    _, _, m = _initialized_model(built, regime=3, gait=0)
     m.exitInitializationMode()
     m.enterContinuousTimeMode()
     dx = (c_double * 5)()
@@ -1465,10 +1451,7 @@ def test_model_exchange_event_reports_when_it_moves_the_shape(built):
     m.freeInstance()
     # the external gait's shape is the importer's state: an event never moves it (a C
     # survivor reported a move under gait 0)
-    md, m = fmpy_instance(built["fmi2"], FMU2Model, "m")
-    m.setupExperiment(startTime=0.0)
-    m.setInteger([next(v.valueReference for v in md.modelVariables if v.name == "gait")], [0])
-    m.enterInitializationMode()
+    _, _, m = _initialized_model(built, gait=0)
     m.exitInitializationMode()
     assert m.newDiscreteStates()[3] is False
     m.enterContinuousTimeMode()
