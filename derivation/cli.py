@@ -1,14 +1,14 @@
-"""`swimgeom inspect` and `swimgeom codegen`: look at and export the derived expressions.
+"""`swimgeom inspect`: look at the derived expressions (`swimgeom codegen` is in `export`).
 
-SymPy is imported by the commands, not here: the other subcommands never load it.
+SymPy is imported by the command, not here: the other subcommands never load it.
 """
 
 import argparse
 import json
 import math
-from pathlib import Path
 
-from .parameters import DETERMINES, PARAMETERS, REGIMES, ParameterError
+from . import export
+from .parameters import DETERMINES, PARAMETERS, REGIMES, ParameterError, parse_params
 
 FORMATS = ("c", "latex", "pretty", "python", "srepr")
 
@@ -24,18 +24,6 @@ def printer(fmt: str):
         "c": lambda e: sp.ccode(e, standard="c99"),
         "python": sp.pycode,
     }[fmt]
-
-
-def parse_params(items: list[str]) -> dict[str, str]:
-    out = {}
-    for item in items:
-        name, sep, value = item.partition("=")
-        if not sep or not name:
-            raise ParameterError(f"--param {item!r} must be NAME=VALUE")
-        if name.strip() in out:
-            raise ParameterError(f"--param {name.strip()} is given twice")
-        out[name.strip()] = value.strip()
-    return out
 
 
 def _angle(text: str) -> float:
@@ -107,30 +95,6 @@ def inspect(args: argparse.Namespace) -> int:
     return 0
 
 
-def codegen(args: argparse.Namespace) -> int:
-    from swimgeom.files.write import check_writable, write_atomic
-
-    from .codegen import c_prefix, generate_c, generate_js
-    from .numeric import evaluator_source
-    from .swimmer import derive
-
-    out = Path(args.out)
-    regimes = args.regime or REGIMES
-    for regime in regimes:  # every target checked before any work
-        for ext in ("h", "c", "py", "js"):
-            check_writable(out / f"swimgeom_{regime}.{ext}")
-    for regime in regimes:
-        d = derive(regime)
-        header, source = generate_c(d)
-        prefix = c_prefix(d)
-        write_atomic(out / f"{prefix}.h", header)
-        write_atomic(out / f"{prefix}.c", source)
-        write_atomic(out / f"{prefix}.py", evaluator_source(regime, d.variant))
-        write_atomic(out / f"{prefix}.js", generate_js(d))
-        print(f"wrote {out / prefix}.h, .c, .py (numpy) and .js (the explorer's)")
-    return 0
-
-
 def add_commands(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("inspect", help="show the local connection A(r) of a regime")
     p.add_argument("regime", help=f"one of {', '.join(REGIMES)}")
@@ -147,9 +111,4 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
         "--at", nargs=2, type=_angle, metavar=("ALPHA1", "ALPHA2"), help="print numeric A as JSON"
     )
     p.set_defaults(func=inspect)
-    c = sub.add_parser("codegen", help="write the generated C99, numpy and JavaScript evaluators")
-    c.add_argument(
-        "--out", default="results/codegen", help="output folder (default results/codegen)"
-    )
-    c.add_argument("--regime", action="append", choices=REGIMES, help="default: both")
-    c.set_defaults(func=codegen)
+    export.add_command(sub)

@@ -239,6 +239,19 @@ RFT_ONLY = ("drag_ratio", "drag_coefficient", "drag_model")
 TOLERANCE_RANGE = (1e-13, 1e-2)
 
 
+def parse_params(items: list[str]) -> dict[str, str]:
+    """NAME=VALUE strings (the CLIs' --param) as a dict of stripped strings; unchecked names."""
+    out = {}
+    for item in items:
+        name, sep, value = item.partition("=")
+        if not sep or not name:
+            raise ParameterError(f"--param {item!r} must be NAME=VALUE")
+        if name.strip() in out:
+            raise ParameterError(f"--param {name.strip()} is given twice")
+        out[name.strip()] = value.strip()
+    return out
+
+
 def check_tolerance(value: Any, what: str = "tolerance") -> float:
     """A relative integration tolerance in :data:`TOLERANCE_RANGE` (ParameterError if not)."""
     lo, hi = TOLERANCE_RANGE

@@ -4,8 +4,13 @@ import argparse
 import json
 from pathlib import Path
 
-from swimgeom.derivation.cli import parse_params
-from swimgeom.derivation.parameters import PARAMETERS, REGIMES, ParameterError, canonical
+from swimgeom.derivation.parameters import (
+    PARAMETERS,
+    REGIMES,
+    ParameterError,
+    canonical,
+    parse_params,
+)
 from swimgeom.files.write import check_writable
 
 

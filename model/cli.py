@@ -7,7 +7,6 @@ from pathlib import Path
 
 import numpy as np
 
-from swimgeom.derivation.cli import parse_params
 from swimgeom.derivation.parameters import (
     PARAMETERS,
     REGIMES,
@@ -15,6 +14,7 @@ from swimgeom.derivation.parameters import (
     canonical,
     check_regime,
     check_tolerance,
+    parse_params,
 )
 from swimgeom.files.write import check_writable
 

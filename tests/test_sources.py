@@ -7,17 +7,20 @@ def test_each_step_depends_on_what_it_imports():
     model = closure("swimgeom.model.cli")
     figures = closure("swimgeom.figures.common")
     fmu_build = closure("swimgeom.fmu.build")
-    for files in (model, figures, fmu_build, closure("swimgeom.derivation.cli")):
+    codegen = closure("swimgeom.derivation.export")
+    for files in (model, figures, fmu_build, codegen):
         assert "files/write.py" in files  # every step writes through it
     assert "model/formats.py" in fmu_build  # the FMU reads the coordinates through it
     assert "model/analysis.py" not in fmu_build
-    assert "derivation/cli.py" in model  # model steps parse --param with it
-    assert "derivation/cli.py" not in figures  # a CLI help text does not redraw figures
+    # `inspect`'s code (derivation/cli.py) is no step's input: editing it reruns nothing
+    for files in (model, figures, fmu_build, codegen, closure("swimgeom.hydrodynamics.cli")):
+        assert "derivation/cli.py" not in files
+    assert "derivation/parameters.py" in model  # model steps parse --param with it
     assert not [f for f in figures if f.startswith("model/")]
 
 
 def test_relative_and_lazy_imports_are_followed():
-    files = closure("swimgeom.derivation.cli")
+    files = closure("swimgeom.derivation.export")
     assert "derivation/codegen.py" in files  # imported inside a function
     assert "derivation/trigpoly.py" in files  # reached through relative imports
 

@@ -130,7 +130,7 @@ def case_flags(wildcards):
 # change reruns exactly what it affects (rules calling the `swimgeom` CLI are otherwise blind
 # to it; script rules see only their own script).
 SOURCES = {
-    "derivation": closure("swimgeom.derivation.cli"),
+    "derivation": closure("swimgeom.derivation.export"),
     "model": closure("swimgeom.model.cli", "swimgeom.hydrodynamics.table"),
     "hydrodynamics": closure("swimgeom.hydrodynamics.cli"),
     "fmu_build": closure("swimgeom.fmu.build"),
