@@ -119,7 +119,8 @@ VARIABLES: tuple[Variable, ...] = (
         "tolerance",
         1e-10,
         "",
-        "local error tolerance of the adaptive sixth-order Magnus (SE(2)) integrator inside doStep",
+        "local error tolerance per unit of 1 + |pose| of the adaptive sixth-order Magnus (SE(2)) "
+        "integrator inside doStep",
     ),
     Variable("alpha1_dot", "Real", "input", 0.0, "rad/s", "shape velocity of joint 1 (gait 0)"),
     Variable("alpha2_dot", "Real", "input", 0.0, "rad/s", "shape velocity of joint 2 (gait 0)"),

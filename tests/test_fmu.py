@@ -389,6 +389,34 @@ def test_build_refuses_tables_in_the_wrong_order(built, tmp_path):
         fmu_build.build(built["codegen"], built["coords"], built["tables"][::-1], tmp_path)
 
 
+@pytest.mark.parametrize(
+    "files, key, value, message",
+    [
+        ((2,), "aspect_ratio", 5.0, "are for different aspect ratios"),
+        ((1, 2), "aspect_ratio", 5.0, "the FMU has one aspect_ratio"),
+        ((0,), "link_ratio", 2.0, "the FMU has one link_ratio"),
+    ],
+)
+def test_build_refuses_tables_of_two_designs(
+    built, tmp_path, monkeypatch, files, key, value, message
+):
+    """The FMU has one value of each design parameter, so its tables must agree. (The C
+    relies on it: for the coupled high-Re regime the optimized frame's check goes through
+    the coupled design, and its closed-form fall-through names the same values only because
+    these files agree; the survivor `>= 0` → `> 0` there is equivalent for that reason.)"""
+    real = fmu_build.read_coordinates
+    altered = {built["coords"][k] for k in files}
+
+    def read(path):
+        regime, params, coords = real(path)
+        return regime, {**params, key: value} if path in altered else params, coords
+
+    monkeypatch.setattr(fmu_build, "read_coordinates", read)
+    with pytest.raises(ValueError, match=message):
+        fmu_build.build(built["codegen"], built["coords"], built["tables"], tmp_path)
+    assert not list(tmp_path.iterdir())  # nothing written
+
+
 @pytest.mark.parametrize("regime", [2, 3, 4])
 def test_purcell_in_libcosimpy_matches_python(built, regime):
     from libcosimpy.CosimExecution import CosimExecution
@@ -1298,20 +1326,29 @@ def test_fmu_is_exact_along_a_nearly_straight_path(built):
 
 
 def test_fmu_tolerance_is_honoured(built):
-    """The integrator's error follows its tolerance: 1e-5 is visibly looser than 1e-12."""
+    """The integrator's error follows its tolerance, per unit of 1 + |pose| (a mixed
+    absolute/relative norm): 1e-5 is visibly looser than 1e-12 at the origin and far from it,
+    and far from it the same tolerance allows a larger error. C survivors: 1 + |pose| →
+    1 − |pose| made the scale negative and every step accepted; tolerance · (1 + |pose|) →
+    tolerance / (1 + |pose|) tightened every step far from the origin."""
     values = {"regime": 2, "gait": 1, "gait_amplitude": 1.3}
-    ref = _python_reference(values, 0.0)
     errors = {}
-    for tol in (1e-5, 1e-12):
-        r = fmpy.simulate_fmu(
-            str(built["fmi2"]),
-            start_values={**values, "tolerance": tol},
-            stop_time=1.0,
-            step_size=0.25,
-            output_interval=0.25,
-        )
-        errors[tol] = np.max(np.abs([r[k][-1] - v for k, v in zip("xy", ref, strict=False)]))
-    assert errors[1e-12] < 1e-11 < errors[1e-5] < 1e-4
+    for start in ((0.0, 0.0, 0.0), (50.0, -20.0, 3.0)):
+        at = {**values, **dict(zip(("x_start", "y_start", "theta_start"), start, strict=True))}
+        ref = _python_reference(at, 0.0)
+        for tol in (1e-5, 1e-12):
+            r = fmpy.simulate_fmu(
+                str(built["fmi2"]),
+                start_values={**at, "tolerance": tol},
+                stop_time=1.0,
+                step_size=0.25,
+                output_interval=0.25,
+            )
+            error = np.max(np.abs([r[k][-1] - v for k, v in zip("xy", ref, strict=False)]))
+            errors[start[0], tol] = error / (1 + max(map(abs, start)))
+    for x in (0.0, 50.0):  # measured, per unit of 1 + |pose|: 1e-14 and 1.5e-7 .. 2.8e-6
+        assert errors[x, 1e-12] < 1e-11 < errors[x, 1e-5] < 1e-4
+    assert errors[50.0, 1e-5] > 5 * errors[0.0, 1e-5]
 
 
 def test_ci_cannot_quietly_skip(built, tmp_path, monkeypatch):
