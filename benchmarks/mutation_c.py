@@ -118,6 +118,19 @@ def killed(order: list[str], timeout: float, inputs: Path) -> tuple[bool, str]:
     return out.returncode != 0, (out.stdout.strip().splitlines() or ["?"])[-1]
 
 
+def line_filter(text: str):
+    """The predicate of a --lines value (A-B, A- or A, comma-separated); ValueError if bad."""
+    spans = []
+    for part in text.split(","):
+        first, dash, last = part.partition("-")
+        if not (first.isdigit() and (last.isdigit() or not last)):
+            raise ValueError(
+                f"--lines {text!r}: expected A-B, A- or A (line numbers), comma-separated"
+            )
+        spans.append((int(first), int(last) if last else int(first) if not dash else None))
+    return lambda line: any(a <= line and (b is None or line <= b) for a, b in spans)
+
+
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     p.add_argument("--sample", type=int, default=0, help="random mutants to run (0: all)")
@@ -133,19 +146,14 @@ def main() -> None:
     k, _, n = args.shard.partition("/")
     if not (k.isdigit() and n.isdigit() and 1 <= int(k) <= int(n)):
         p.error(f"--shard {args.shard!r}: expected K/N with 1 <= K <= N")
-    spans = []
-    for part in args.lines.split(","):
-        first, dash, last = part.partition("-")
-        if not (first.isdigit() and (last.isdigit() or not last)):
-            p.error(
-                f"--lines {args.lines!r}: expected A-B, A- or A (line numbers), comma-separated"
-            )
-        spans.append((int(first), int(last) if last else int(first) if not dash else None))
+    try:
+        wanted = line_filter(args.lines)
+    except ValueError as e:
+        p.error(str(e))
     original = SOURCE.read_text()
 
     def on_lines(mutant: tuple[int, int, str, str]) -> bool:
-        line = original.count("\n", 0, mutant[0]) + 1
-        return any(a <= line and (b is None or line <= b) for a, b in spans)
+        return wanted(original.count("\n", 0, mutant[0]) + 1)
 
     todo = [m for m in mutants(original) if on_lines(m)]
     if args.sample:

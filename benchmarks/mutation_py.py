@@ -2,10 +2,11 @@
 surviving mutants; asserts nothing. Not part of `.ci/run`: each mutant costs a test run.
 
     uv run python benchmarks/mutation_py.py hydrodynamics/potential_flow.py \
-        [--sample N] [--seed S] [--tests "tests/test_coupled.py -k 'not tabulated'"]
+        [--sample N] [--seed S] [--lines A-B,C] [--tests "tests/test_coupled.py -k 'not tabulated'"]
 
 Makes a cosmic-ray session of every mutant of the file, keeps a seeded random sample of N (the
-rest are marked skipped, as cosmic-ray's own filters do), runs the sample with the test
+rest are marked skipped, as cosmic-ray's own filters do; --lines keeps only the mutants on those
+lines, to run a file in parts or recheck survivors with more tests), runs the sample with the test
 command (`python -m pytest -x -q` and the --tests arguments, default the fast suite; the
 derivations the unmutated run makes are reused by every mutant outside derivation/), and
 prints each survivor with its operator, line and source. cosmic-ray mutates the file in place
@@ -23,6 +24,7 @@ from pathlib import Path
 
 from cosmic_ray.work_db import WorkDB, use_db
 from cosmic_ray.work_item import TestOutcome, WorkerOutcome, WorkResult
+from mutation_c import line_filter
 from sqlalchemy.exc import OperationalError
 
 REPO = Path(__file__).resolve().parents[1]
@@ -42,9 +44,14 @@ def main() -> None:
     p.add_argument("module", help="a Python file of the repository to mutate")
     p.add_argument("--sample", type=int, default=30, help="mutants to run (default 30)")
     p.add_argument("--seed", type=int, default=1)
+    p.add_argument("--lines", default="1-", help="A-B, A- or A, comma-separated: those lines only")
     p.add_argument("--tests", default="tests -m 'not slow'", help="pytest arguments")
     p.add_argument("--timeout", type=float, default=300.0, help="seconds per mutant")
     args = p.parse_args()
+    try:
+        wanted = line_filter(args.lines)
+    except ValueError as e:
+        p.error(str(e))
     module = (REPO / args.module).resolve()
     if not module.is_file() or module.suffix != ".py":
         sys.exit(f"{args.module}: not a Python file of this repository")
@@ -70,14 +77,17 @@ def main() -> None:
         subprocess.run([*COSMIC_RAY, "init", str(config), str(session)], cwd=REPO, check=True)
         with use_db(str(session), WorkDB.Mode.open) as db:
             items = list(db.pending_work_items)
-            keep = set(
-                random.Random(args.seed).sample(range(len(items)), min(args.sample, len(items)))
-            )
+            asked = [k for k, it in enumerate(items) if wanted(it.mutations[0].start_pos[0])]
+            keep = set(random.Random(args.seed).sample(asked, min(args.sample, len(asked))))
             skipped = WorkResult(output="not sampled", worker_outcome=WorkerOutcome.SKIPPED)
             db.set_multiple_results(
                 [it.job_id for k, it in enumerate(items) if k not in keep], skipped
             )
-        print(f"{module.relative_to(REPO)}: {len(items)} mutants, running {len(keep)}", flush=True)
+        print(
+            f"{module.relative_to(REPO)}: {len(items)} mutants, {len(asked)} on the lines asked"
+            f" for, running {len(keep)}",
+            flush=True,
+        )
         run = subprocess.Popen([*COSMIC_RAY, "exec", str(config), str(session)], cwd=REPO)
         while run.poll() is None:
             time.sleep(30)
