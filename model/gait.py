@@ -73,7 +73,7 @@ def integrate(
     g, bvi = _magnus(xi_of_t, breaks, n)
     while True:
         g2, bvi2 = _magnus(xi_of_t, breaks, 2 * n)
-        err = float(max(np.max(np.abs(g2 - g)), np.max(np.abs(bvi2 - bvi))))
+        err = float(np.max(np.abs(np.concatenate([g2 - g, bvi2 - bvi]))))  # NaN propagates
         n *= 2
         if err < tol:
             return GaitResult(g2, bvi2, n * (len(breaks) - 1), err)

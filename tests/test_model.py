@@ -1,5 +1,7 @@
 """Analysis: gait integration, Stokes, small-stroke limit, optimized coordinates, paper claims."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
@@ -82,6 +84,35 @@ def test_gait_converges_under_refinement(models):
     assert errors[1] / errors[2] > 12  # fourth order: ×16 per halving
 
 
+@pytest.mark.parametrize("stroke", LOOPS[:2], ids=["square", "ellipse"])
+def test_gait_reports_its_intervals_and_an_error_that_bounds_the_true_one(models, stroke):
+    """GaitResult.intervals is the number of Magnus steps of the result returned (counted at
+    the body velocity: two nodes per step), and GaitResult.error bounds its true error, at
+    the default tolerance 1e-10 too: the result is the finer of two passes at double the
+    steps. Mutation survivors: the count's pieces len(breaks) − 1 → len(breaks) ^ 1, steps
+    per piece ± 1, doubling 2n → 2 + n (whose last change no longer bounds the error), the
+    default tolerance, and a mutable result."""
+    xi, rows = gait.original_frame(models["low_re"]), []
+
+    def counted(r, rdot):
+        rows.append(len(r))
+        return xi(r, rdot)
+
+    exact = gait.integrate(xi, stroke, tol=1e-14)
+    for tol in (1e-6, None):
+        rows.clear()
+        result = gait.integrate(counted, stroke, **({} if tol is None else {"tol": tol}))
+        assert result.intervals == rows[-1] // 2 == rows[-2]  # last pass: twice the one before
+        assert result.intervals % (len(stroke.breaks) - 1) == 0
+        true = max(
+            np.max(np.abs(result.displacement - exact.displacement)),
+            np.max(np.abs(result.bvi - exact.bvi)),
+        )
+        assert 0 < true <= result.error < (tol or 1e-10)
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        result.error = 0.0
+
+
 FIGURE_EIGHT = strokes.Fourier([0.2, -0.1], [[0.0, 0.0], [0.0, 0.0]], [[1.2, 0.0], [0.0, 0.7]])
 TWICE_ROUND = strokes.Fourier([0.3, 0.1], [[0.0, 0.0], [0.6, 0.0]], [[0.0, 0.0], [0.0, 0.6]])
 
@@ -112,9 +143,10 @@ def test_stokes_on_self_intersecting_loops(models, name):
         np.testing.assert_allclose(area, line, atol=1e-8)
 
 
-def test_gait_rejects_bad_tolerance(models):
-    with pytest.raises(ValueError, match="tolerance"):
-        gait.integrate(gait.original_frame(models["low_re"]), LOOPS[0], tol=float("nan"))
+@pytest.mark.parametrize("tol", [float("nan"), 0.0, -1e-3, float("inf")])
+def test_gait_rejects_bad_tolerance(models, tol):
+    with pytest.raises(ValueError, match="tolerance must be a positive number"):
+        gait.integrate(gait.original_frame(models["low_re"]), LOOPS[0], tol=tol)
 
 
 @pytest.mark.parametrize("name", ["low_re", "high_re"])
