@@ -56,11 +56,17 @@ def integrate(
 ) -> GaitResult:
     """Integrate one period of ``stroke`` with body velocity ξ = body_velocity(r, ṙ).
 
-    Raises if the tolerance is not met within ``max_intervals`` per smooth piece, or if ξ is
-    not finite along the stroke (e.g. a singular shape).
+    Passes of ``start_intervals``, twice that, … intervals per smooth piece, none of more than
+    ``max_intervals``. Raises if the tolerance is not met by then, or if ξ is not finite along
+    the stroke (e.g. a singular shape).
     """
     if not (np.isfinite(tol) and tol > 0):
         raise ValueError(f"tolerance must be a positive number, got {tol!r}")
+    if not (isinstance(start_intervals, int) and 1 <= start_intervals <= max_intervals // 2):
+        raise ValueError(
+            f"start_intervals must be an integer from 1 to max_intervals / 2, got "
+            f"{start_intervals!r} with max_intervals = {max_intervals!r}"
+        )
     breaks = np.asarray(stroke.breaks, dtype=float)
 
     def xi_of_t(t):
@@ -71,18 +77,17 @@ def integrate(
 
     n = start_intervals
     g, bvi = _magnus(xi_of_t, breaks, n)
-    while True:
+    while 2 * n <= max_intervals:
         g2, bvi2 = _magnus(xi_of_t, breaks, 2 * n)
         err = float(np.max(np.abs(np.concatenate([g2 - g, bvi2 - bvi]))))  # NaN propagates
         n *= 2
         if err < tol:
             return GaitResult(g2, bvi2, n * (len(breaks) - 1), err)
-        if n >= max_intervals:
-            raise RuntimeError(
-                f"gait integration did not reach tolerance {tol:g} with {n} intervals per piece "
-                f"(last change {err:.3g})"
-            )
         g, bvi = g2, bvi2
+    raise RuntimeError(
+        f"gait integration did not reach tolerance {tol:g} with {n} intervals per piece "
+        f"(max_intervals {max_intervals}; last change {err:.3g})"
+    )
 
 
 def original_frame(numeric) -> BodyVelocity:

@@ -143,6 +143,27 @@ def test_stokes_on_self_intersecting_loops(models, name):
         np.testing.assert_allclose(area, line, atol=1e-8)
 
 
+@pytest.mark.parametrize("start, passes", [(4, [4, 8, 16, 32, 64]), (3, [3, 6, 12, 24, 48])])
+def test_gait_work_is_bounded_by_max_intervals(models, start, passes):
+    """An unreachable tolerance raises after passes of start, 2·start, … intervals per piece,
+    none beyond max_intervals, also when it is no power-of-two multiple of the start (the
+    stroke CLI's bound is not; `n >= max` → `n == max` looped forever there)."""
+    xi, rows = gait.original_frame(models["low_re"]), []
+    stroke = LOOPS[1]
+
+    def counted(r, rdot):
+        rows.append(len(r) // (2 * (len(stroke.breaks) - 1)))  # intervals per piece
+        return xi(r, rdot)
+
+    message = f"did not reach tolerance 1e-300 with {passes[-1]} intervals per piece"
+    with pytest.raises(RuntimeError, match=message):
+        gait.integrate(counted, stroke, tol=1e-300, start_intervals=start, max_intervals=64)
+    assert rows == passes
+    for bad in (0, 33, 2.0):
+        with pytest.raises(ValueError, match="start_intervals must be an integer from 1"):
+            gait.integrate(xi, stroke, start_intervals=bad, max_intervals=64)
+
+
 @pytest.mark.parametrize("tol", [float("nan"), 0.0, -1e-3, float("inf")])
 def test_gait_rejects_bad_tolerance(models, tol):
     with pytest.raises(ValueError, match="tolerance must be a positive number"):
