@@ -143,7 +143,15 @@ def test_stokes_on_self_intersecting_loops(models, name):
         np.testing.assert_allclose(area, line, atol=1e-8)
 
 
-@pytest.mark.parametrize("start, passes", [(4, [4, 8, 16, 32, 64]), (3, [3, 6, 12, 24, 48])])
+@pytest.mark.parametrize(
+    "start, passes",
+    [
+        (4, [4, 8, 16, 32, 64]),
+        (3, [3, 6, 12, 24, 48]),
+        (1, [1, 2, 4, 8, 16, 32, 64]),
+        (32, [32, 64]),
+    ],
+)
 def test_gait_work_is_bounded_by_max_intervals(models, start, passes):
     """An unreachable tolerance raises after passes of start, 2·start, … intervals per piece,
     none beyond max_intervals, also when it is no power-of-two multiple of the start (the
