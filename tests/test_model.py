@@ -237,6 +237,28 @@ def com_world_shift(n, stroke):
     return result.displacement[2]
 
 
+@pytest.mark.parametrize("points", [5, 6])
+def test_q1_operators_integrate_bilinear_products_exactly(points):
+    """The Q1 operators with 2×2 Gauss quadrature reproduce the exact finite-element mass and
+    stiffness matrices, tensor products of the 1D ones (h/6 [2 1; 1 2], [1 −1; −1 1]/h), on
+    odd and even grids. Mutation survivors: the Gauss points √3/6 → √3//6 (a midpoint rule),
+    the weights h²/4 → h + h/4, and the elements' range n − 1 → n ^ 1 (equal for odd n)."""
+    grid = Grid(points, 1.3)
+    ops = q1_operators(grid)
+    h = grid.axis[1] - grid.axis[0]
+    m1 = np.diag(np.full(points, 2 * h / 3)) + (h / 6) * (
+        np.eye(points, k=1) + np.eye(points, k=-1)
+    )
+    m1[0, 0] = m1[-1, -1] = h / 3
+    k1 = (2 * np.eye(points) - np.eye(points, k=1) - np.eye(points, k=-1)) / h
+    k1[0, 0] = k1[-1, -1] = 1 / h
+    w = ops.weights[:, None]
+    value, d1, d2 = (m.toarray() for m in (ops.value, ops.d1, ops.d2))
+    np.testing.assert_allclose(value.T @ (w * value), np.kron(m1, m1), atol=1e-14)  # i2 * n + i1
+    np.testing.assert_allclose(d1.T @ (w * d1), np.kron(m1, k1), atol=1e-13)
+    np.testing.assert_allclose(d2.T @ (w * d2), np.kron(k1, m1), atol=1e-13)
+
+
 @pytest.mark.parametrize("name", ["low_re", "high_re"])
 def test_optimized_theta_field(models, coords, name):
     n, oc = models[name], coords[name]
