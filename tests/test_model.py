@@ -257,6 +257,16 @@ def test_q1_operators_integrate_bilinear_products_exactly(points):
     np.testing.assert_allclose(value.T @ (w * value), np.kron(m1, m1), atol=1e-14)  # i2 * n + i1
     np.testing.assert_allclose(d1.T @ (w * d1), np.kron(m1, k1), atol=1e-13)
     np.testing.assert_allclose(d2.T @ (w * d2), np.kron(k1, m1), atol=1e-13)
+    # the points too: 2×2 Gauss integrates (α1 + 0.3)³ (α2 − 0.2)² exactly
+
+    def antiderivative(c, k):
+        return ((1.3 + c) ** (k + 1) - (c - 1.3) ** (k + 1)) / (k + 1)
+
+    a1, a2 = ops.points.T
+    quadrature = np.sum(ops.weights * (a1 + 0.3) ** 3 * (a2 - 0.2) ** 2)
+    assert quadrature == pytest.approx(antiderivative(0.3, 3) * antiderivative(-0.2, 2), rel=1e-13)
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        ops.weights = None
 
 
 @pytest.mark.parametrize("name", ["low_re", "high_re"])
@@ -320,8 +330,13 @@ def test_optimized_displacement_is_conjugate(models, coords):
 
 
 def test_frame_outside_grid_is_refused(coords):
-    with pytest.raises(ValueError, match="outside the optimized-coordinate grid"):
-        coords["low_re"].frame(4.0, 0.0)
+    """Either angle beyond the grid is refused; the grid's edge itself is a shape it holds."""
+    oc = coords["low_re"]
+    for shape in ((4.0, 0.0), (0.0, -4.0), ([0.0, 0.1], [0.2, 3.2])):
+        with pytest.raises(ValueError, match="outside the optimized-coordinate grid"):
+            oc.frame(*shape)
+    h, dh = oc.frame([np.pi, -np.pi], [-np.pi, np.pi])
+    assert np.all(np.isfinite(h)) and np.all(np.isfinite(dh))
 
 
 def test_paper_claims_low_re(models, coords):
