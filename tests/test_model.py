@@ -270,6 +270,33 @@ def test_q1_operators_integrate_bilinear_products_exactly(points):
 
 
 @pytest.mark.parametrize("name", ["low_re", "high_re"])
+def test_optimized_xy_shift_minimises_its_functional(models, name):
+    """(β_x, β_y) is the minimiser of the module docstring's functional
+    ∫ |A⃗^x + ∇E_x − E_y A⃗^θ|² + |A⃗^y + ∇E_y + E_x A⃗^θ|², written out here from the Q1
+    operators (checked exactly above): J is quadratic, so its central difference is the
+    exact directional derivative, zero at the minimum in every direction. (A mutation
+    survivor fed A⃗^θ's wrong component into the solve, and every other test passed.)"""
+    n, grid = models[name], Grid(9)
+    oc, ops = optimize(n, grid), q1_operators(grid)
+    f = original(n, ops.points[:, 0], ops.points[:, 1]).fields  # (Q, component, α-direction)
+
+    def functional(ex, ey):
+        grad_x = np.stack([ops.d1 @ ex, ops.d2 @ ex], axis=-1)
+        grad_y = np.stack([ops.d1 @ ey, ops.d2 @ ey], axis=-1)
+        rx = f[:, 0] + grad_x - (ops.value @ ey)[:, None] * f[:, 2]
+        ry = f[:, 1] + grad_y + (ops.value @ ex)[:, None] * f[:, 2]
+        return np.sum(ops.weights[:, None] * (rx**2 + ry**2))
+
+    ex, ey = oc.beta_x.ravel(), oc.beta_y.ravel()  # nodes i2 * n + i1
+    j0, eps = functional(ex, ey), 1e-2
+    for v in np.random.default_rng(3).standard_normal((6, 2, ex.size)):
+        jp = functional(ex + eps * v[0], ey + eps * v[1])
+        jm = functional(ex - eps * v[0], ey - eps * v[1])
+        slope, curvature = (jp - jm) / (2 * eps), (jp + jm - 2 * j0) / eps**2
+        assert curvature > 0 and abs(slope) < 1e-12 * (curvature + j0)  # measured: |slope| ≤ 1e-14
+
+
+@pytest.mark.parametrize("name", ["low_re", "high_re"])
 def test_optimized_theta_field(models, coords, name):
     n, oc = models[name], coords[name]
     a1, a2 = Grid(41, 3.0).mesh()
