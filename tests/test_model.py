@@ -84,6 +84,17 @@ def test_gait_converges_under_refinement(models):
     assert errors[1] / errors[2] > 12  # fourth order: ×16 per halving
 
 
+def _counting(xi):
+    """``xi`` and the list it appends each call's number of shapes to (the Magnus nodes)."""
+    calls = []
+
+    def counted(r, rdot):
+        calls.append(len(r))
+        return xi(r, rdot)
+
+    return counted, calls
+
+
 @pytest.mark.parametrize("stroke", LOOPS[:2], ids=["square", "ellipse"])
 def test_gait_reports_its_intervals_and_an_error_that_bounds_the_true_one(models, stroke):
     """GaitResult.intervals is the number of Magnus steps of the result returned (counted at
@@ -92,12 +103,8 @@ def test_gait_reports_its_intervals_and_an_error_that_bounds_the_true_one(models
     steps. Mutation survivors: the count's pieces len(breaks) − 1 → len(breaks) ^ 1, steps
     per piece ± 1, doubling 2n → 2 + n (whose last change no longer bounds the error), the
     default tolerance, and a mutable result."""
-    xi, rows = gait.original_frame(models["low_re"]), []
-
-    def counted(r, rdot):
-        rows.append(len(r))
-        return xi(r, rdot)
-
+    xi = gait.original_frame(models["low_re"])
+    counted, rows = _counting(xi)
     exact = gait.integrate(xi, stroke, tol=1e-14)
     for tol in (1e-6, None):
         rows.clear()
@@ -156,17 +163,12 @@ def test_gait_work_is_bounded_by_max_intervals(models, start, passes):
     """An unreachable tolerance raises after passes of start, 2·start, … intervals per piece,
     none beyond max_intervals, also when it is no power-of-two multiple of the start (the
     stroke CLI's bound is not; `n >= max` → `n == max` looped forever there)."""
-    xi, rows = gait.original_frame(models["low_re"]), []
-    stroke = LOOPS[1]
-
-    def counted(r, rdot):
-        rows.append(len(r) // (2 * (len(stroke.breaks) - 1)))  # intervals per piece
-        return xi(r, rdot)
-
+    xi, stroke = gait.original_frame(models["low_re"]), LOOPS[1]
+    counted, nodes = _counting(xi)
     message = f"did not reach tolerance 1e-300 with {passes[-1]} intervals per piece"
     with pytest.raises(RuntimeError, match=message):
         gait.integrate(counted, stroke, tol=1e-300, start_intervals=start, max_intervals=64)
-    assert rows == passes
+    assert [k // (2 * (len(stroke.breaks) - 1)) for k in nodes] == passes  # intervals per piece
     for bad in (0, 33, 2.0):
         with pytest.raises(ValueError, match="start_intervals must be an integer from 1"):
             gait.integrate(xi, stroke, start_intervals=bad, max_intervals=64)
