@@ -27,12 +27,12 @@ N_BASE = 11  # D, N_A (6), N_M (4)
 N_CONNECTION = 7  # D, N_A: all that A itself needs
 
 
-def c_prefix(derivation) -> str:
-    """swimgeom_<regime> for the default variants, with the variant appended otherwise."""
+def c_prefix(structure: dict[str, str]) -> str:
+    """File and symbol prefix of a derivation's code, from its structure (``cache_inputs``):
+    swimgeom_<regime> for the default variants, with the variant appended otherwise."""
     default = {"drag_model": "rft", "added_mass": "ideal_fluid"}
-    inputs = derivation.cache_inputs
-    parts = [inputs.pop("regime")] + [v for k, v in inputs.items() if v != default[k]]
-    return "swimgeom_" + "_".join(parts)
+    variant = [v for k, v in structure.items() if k != "regime" and v != default[k]]
+    return "_".join(["swimgeom", structure["regime"], *variant])
 
 
 def _generated_by(derivation) -> str:
@@ -212,7 +212,7 @@ def generate_c(derivation) -> tuple[str, str]:
     Never cached: C ends up compiled into the FMUs, so it is printed afresh from the (data-only)
     cached derivation each time (a second or two for both regimes).
     """
-    prefix = c_prefix(derivation)
+    prefix = c_prefix(derivation.cache_inputs)
     params = list(derivation.free_parameters)
     guard = prefix.upper() + "_H"
     ptype, ctype = f"{prefix}_params", f"{prefix}_coefficients"

@@ -7,7 +7,7 @@ Its own module so that the workflow's codegen step depends on what it runs, not 
 import argparse
 from pathlib import Path
 
-from .parameters import REGIMES
+from .parameters import REGIMES, resolve, structure
 
 
 def codegen(args: argparse.Namespace) -> int:
@@ -18,14 +18,14 @@ def codegen(args: argparse.Namespace) -> int:
     from .swimmer import derive
 
     out = Path(args.out)
-    regimes = args.regime or REGIMES
-    for regime in regimes:  # every target checked before any work
+    # the default variant of each regime; every target checked before any work
+    prefixes = {r: c_prefix(structure(r, resolve(r))) for r in args.regime or REGIMES}
+    for prefix in prefixes.values():
         for ext in ("h", "c", "py", "js"):
-            check_writable(out / f"swimgeom_{regime}.{ext}")
-    for regime in regimes:
+            check_writable(out / f"{prefix}.{ext}")
+    for regime, prefix in prefixes.items():
         d = derive(regime)
         header, source = generate_c(d)
-        prefix = c_prefix(d)
         write_atomic(out / f"{prefix}.h", header)
         write_atomic(out / f"{prefix}.c", source)
         write_atomic(out / f"{prefix}.py", evaluator_source(regime, d.variant))

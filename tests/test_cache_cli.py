@@ -122,3 +122,24 @@ def test_codegen_is_deterministic(tmp_path, derivation_cache):
         "swimgeom_low_re.js",
         "swimgeom_low_re.py",
     ]
+
+
+def test_codegen_checks_every_target_before_deriving(tmp_path, monkeypatch, capsys):
+    """Under the names it writes; a target it cannot write stops it before any SymPy work."""
+    from swimgeom.derivation import swimmer
+    from swimgeom.files import write
+
+    def derive(*args, **kwargs):
+        raise RuntimeError("derived")
+
+    monkeypatch.setattr(swimmer, "derive", derive)
+    blocker = tmp_path / "a file"
+    blocker.write_text("")
+    assert main(["codegen", "--out", str(blocker / "codegen")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "cannot write" in err and "swimgeom_low_re.h: Not a directory" in err
+    checked = []
+    monkeypatch.setattr(write, "check_writable", lambda path: checked.append(path.name))
+    assert main(["codegen", "--out", str(tmp_path), "--regime", "high_re"]) == 2
+    assert "derived" in capsys.readouterr().err
+    assert checked == [f"swimgeom_high_re.{ext}" for ext in ("h", "c", "py", "js")]

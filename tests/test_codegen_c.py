@@ -23,7 +23,7 @@ def test_c_matches_sympy(tmp_path, regime, options):
     assert CC, "a C compiler is required"
     d = derive(regime, **options)
     header, source = generate_c(d)
-    prefix = c_prefix(d)
+    prefix = c_prefix(d.cache_inputs)
     (tmp_path / f"{prefix}.h").write_text(header)
     (tmp_path / f"{prefix}.c").write_text(source)
     lib = tmp_path / "lib.so"

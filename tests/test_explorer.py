@@ -64,7 +64,7 @@ def physics(tmp_path_factory):
     paths = []
     for regime in ("low_re", "high_re"):
         d = derive(regime)
-        path = out / f"{c_prefix(d)}.js"
+        path = out / f"{c_prefix(d.cache_inputs)}.js"
         path.write_text(generate_js(d))
         paths.append(path)
     return paths

@@ -49,8 +49,8 @@ def fmu_inputs(root: Path) -> tuple[Path, list[Path], list[Path]]:
     for regime in ("low_re", "high_re"):
         d = derive(regime)
         header, source = generate_c(d)
-        (codegen / f"{c_prefix(d)}.h").write_text(header)
-        (codegen / f"{c_prefix(d)}.c").write_text(source)
+        (codegen / f"{c_prefix(d.cache_inputs)}.h").write_text(header)
+        (codegen / f"{c_prefix(d.cache_inputs)}.c").write_text(source)
     for case, points in zip(tables, (11, 9), strict=True):
         regime, params = fmu_build.TABLE_CASES[case]
         formats.save_npz(tables[case], **build_table(regime, params, points, workers=1))
