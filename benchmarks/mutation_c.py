@@ -29,6 +29,8 @@ import tempfile
 import time
 from pathlib import Path
 
+from mutation_lines import line_filter
+
 ROOT = Path(__file__).resolve().parents[1]
 SOURCE = ROOT / "fmu" / "src" / "swimmer.c"
 DEFAULT_TESTS = "not sanitizers and not leak and not wine and not rebuild and not identical_bytes"
@@ -116,19 +118,6 @@ def killed(order: list[str], timeout: float, inputs: Path) -> tuple[bool, str]:
     if failed and failed[0] in order:
         order.insert(0, order.pop(order.index(failed[0])))
     return out.returncode != 0, (out.stdout.strip().splitlines() or ["?"])[-1]
-
-
-def line_filter(text: str):
-    """The predicate of a --lines value (A-B, A- or A, comma-separated); ValueError if bad."""
-    spans = []
-    for part in text.split(","):
-        first, dash, last = part.partition("-")
-        if not (first.isdigit() and (last.isdigit() or not last)):
-            raise ValueError(
-                f"--lines {text!r}: expected A-B, A- or A (line numbers), comma-separated"
-            )
-        spans.append((int(first), int(last) if last else int(first) if not dash else None))
-    return lambda line: any(a <= line and (b is None or line <= b) for a, b in spans)
 
 
 def main() -> None:

@@ -24,7 +24,7 @@ from pathlib import Path
 
 from cosmic_ray.work_db import WorkDB, use_db
 from cosmic_ray.work_item import TestOutcome, WorkerOutcome, WorkResult
-from mutation_c import line_filter
+from mutation_lines import line_filter
 from sqlalchemy.exc import OperationalError
 
 REPO = Path(__file__).resolve().parents[1]
