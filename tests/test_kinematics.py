@@ -59,7 +59,7 @@ def test_chain_poses_angles_and_jacobians_match_numeric_kinematics(half, base):
         xi, rdot, h = rng.normal(size=3), rng.normal(size=len(phi)), 1e-5
         for i, jac in enumerate(jacobians):
 
-            def world(t, i=i):
+            def world(t, i=i, xi=xi, phi=phi, rdot=rdot):
                 return expm(t * twist_matrix(xi)) @ matrix(*centres(half, phi + t * rdot, base)[i])
 
             gdot = (world(h) - world(-h)) / (2 * h)
