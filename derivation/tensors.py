@@ -8,16 +8,14 @@ inertia (high Re: KE_i = ½ ξ_iᵀ T ξ_i). All are diagonal in the link's own 
 import sympy as sp
 
 
-def rft_drag(half_length, k, drag_ratio, rotational: bool = True) -> sp.Matrix:
+def rft_drag(half_length, k, drag_ratio) -> sp.Matrix:
     """Resistive-force-theory drag of a slender link of length 2L (paper eqs. 3–5).
 
     Longitudinal drag k/2 per unit length, lateral drag r·k/2 per unit length distributed
-    along the link, so T = diag(kL, r kL, (r/3) k L³). ``rotational=False`` concentrates the
-    lateral force at the link centre (M_i = 0), as in the kinematic snake.
+    along the link, so T = diag(kL, r kL, (r/3) k L³).
     """
     L, r = half_length, drag_ratio
-    moment = r * k * L**3 / 3 if rotational else 0
-    return sp.diag(k * L, r * k * L, moment)
+    return sp.diag(k * L, r * k * L, r * k * L**3 / 3)
 
 
 def kinematic_snake_constraint(half_length, k) -> sp.Matrix:

@@ -224,10 +224,7 @@ def test_metric_is_schur_complement_and_positive(models):
 def test_kinematic_snake_is_the_limit(derivation_cache):
     snake = derive("low_re", drag_model="kinematic_snake").numeric()
     for a1, a2 in [(0.9, -0.3), (-1.2, 0.5)]:
-        near = independent_connection(
-            "low_re", a1, a2, r=1e7
-        )  # (rotational drag r kL³/3 dominates)
-        # remove rotational drag as well: build it without the moment term
+        # the limit written out: lateral drag 1e8 times the longitudinal, no rotational drag
         L = 1 / 6
         c1, s1, c2, s2 = np.cos(a1), np.sin(a1), np.cos(a2), np.sin(a2)
         j1 = np.array([[c1, -s1, L * s1, 0, 0], [s1, c1, -(1 + c1) * L, L, 0], [0, 0, 1, -1, 0]])
