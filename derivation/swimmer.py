@@ -198,7 +198,7 @@ def _decode(payload: dict):
     return (
         matrices("link_poses", (3, 1)),
         matrices("link_jacobians", (3, 5)),
-        (matrices("link_tensors", (3, 3))),
+        matrices("link_tensors", (3, 3)),
         closed,
     )
 
