@@ -29,7 +29,7 @@ def test_low_re_origin_exact():
     )
 
 
-def independent_omega(
+def independent_links(
     regime,
     a1,
     a2,
@@ -41,14 +41,17 @@ def independent_omega(
     kappa=1.0,
     rho_b=None,
     link_ratio=1.0,
+    gap=0.0,
 ):
-    """Numeric Ω = Σ JᵀTJ from link geometry written out by hand (paper eqs. 6–8 with L ξθ,
-    for a middle link of half-length L between outer links of half-length l = λL); links at
-    density ``rho_b`` (default: the fluid's ``rho``)."""
+    """Numeric link poses (x, y, θ), Jacobians J and tensors T (tail, middle, head) from link
+    geometry written out by hand (paper eqs. 6–8 with L ξθ, for a middle link of half-length L
+    between outer links of half-length l = λL); ellipses of semi-major axis (1 − gap/2) times
+    the half-length, links at density ``rho_b`` (default: the fluid's ``rho``)."""
     rho_b = rho if rho_b is None else rho_b
     L = length / (2 * (1 + 2 * link_ratio))
     lo = link_ratio * L
     c1, s1, c2, s2 = np.cos(a1), np.sin(a1), np.cos(a2), np.sin(a2)
+    poses = [[-L - lo * c1, lo * s1, -a1], [0, 0, 0], [L + lo * c2, lo * s2, a2]]
     j1 = np.array([[c1, -s1, L * s1, 0, 0], [s1, c1, -(lo + c1 * L), lo, 0], [0, 0, 1, -1, 0]])
     j2 = np.hstack([np.eye(3), np.zeros((3, 2))])
     j3 = np.array([[c2, s2, L * s2, 0, 0], [-s2, c2, lo + c2 * L, 0, lo], [0, 0, 1, 0, 1]])
@@ -56,7 +59,8 @@ def independent_omega(
     def tensor(half):
         if regime == "low_re":
             return np.diag([k * half, r * k * half, r * k * half**3 / 3])
-        a, b = half, half / aspect
+        a = half * (1 - gap / 2)
+        b = a / aspect
         m = rho_b * np.pi * a * b
         return np.diag(
             [
@@ -66,7 +70,13 @@ def independent_omega(
             ]
         )
 
-    return sum(j.T @ tensor(h) @ j for j, h in ((j1, lo), (j2, L), (j3, lo)))
+    return np.array(poses), [j1, j2, j3], [tensor(h) for h in (lo, L, lo)]
+
+
+def independent_omega(regime, a1, a2, **kw):
+    """Numeric Ω = Σ JᵀTJ of the hand-written links."""
+    _, jacobians, tensors = independent_links(regime, a1, a2, **kw)
+    return sum(j.T @ t @ j for j, t in zip(jacobians, tensors, strict=True))
 
 
 def independent_connection(regime, a1, a2, **kw):
@@ -106,9 +116,10 @@ def random_parameters(regime: str, rng) -> tuple[dict, dict]:
     mass = str(rng.choice(["paper", "potential_flow"]))
     kappa = 1.0 if mass == "paper" else np.pi / 8
     params = {"length": length, "link_ratio": ratio, "aspect_ratio": aspect, "fluid_density": rho}
-    params.update(body_density=rho_b, added_mass=mass)
+    gap = float(rng.uniform(0, 0.4))
+    params.update(body_density=rho_b, added_mass=mass, joint_gap=gap)
     kw = {"length": length, "link_ratio": ratio, "aspect": aspect, "rho": rho, "rho_b": rho_b}
-    return params, {**kw, "kappa": kappa}
+    return params, {**kw, "kappa": kappa, "gap": gap}
 
 
 def independent_geometry(regime, a1, a2, h=1e-6, **kw):
@@ -129,16 +140,23 @@ def independent_geometry(regime, a1, a2, h=1e-6, **kw):
 
 @pytest.mark.parametrize("regime", ["low_re", "high_re"])
 def test_every_array_at_random_parameters(regime):
-    """A, ∂A/∂α1, ∂A/∂α2, M, ∂M/∂α1, ∂M/∂α2 of the generated numpy code at random shapes and
+    """A, ∂A/∂α1, ∂A/∂α2, M, ∂M/∂α1, ∂M/∂α2, the link poses, Jacobians and their
+    α-derivatives, Ω and the body inertia of the generated numpy code at random shapes and
     random parameters (unequal links, densities other than 1, ρ ≠ ρ_b, drag coefficient ≠ 1,
-    both added masses) against the hand-written assembly: swapping ρ and ρ_b, or any sign in
-    ∂M, fails."""
+    both added masses, a joint gap) against the hand-written assembly: swapping ρ and ρ_b, or
+    any sign in ∂M, fails."""
     from swimgeom.derivation.numeric import numeric_swimmer
 
     rng = np.random.default_rng(11)
     for _ in range(4):
         params, kw = random_parameters(regime, rng)
-        g_all = numeric_swimmer(regime, **params).geometry(*SHAPES[:3].T)
+        n = numeric_swimmer(regime, **params)
+        g_all = n.geometry(*SHAPES[:3].T)
+        poses, (jac, djac), omega = (
+            n.link_poses(*SHAPES[:3].T),
+            n.link_jacobians(*SHAPES[:3].T),
+            n.omega(*SHAPES[:3].T),
+        )
         for i, (a1, a2) in enumerate(SHAPES[:3]):
             a, da, m, dm = independent_geometry(regime, a1, a2, **kw)
             scale = np.max(np.abs(m))
@@ -146,6 +164,25 @@ def test_every_array_at_random_parameters(regime):
             np.testing.assert_allclose(g_all.dA[i], da, atol=1e-8)
             np.testing.assert_allclose(g_all.M[i], m, atol=1e-12 * scale)
             np.testing.assert_allclose(g_all.dM[i], dm, atol=1e-7 * scale)
+            want_poses, want_jac, _ = independent_links(regime, a1, a2, **kw)
+            np.testing.assert_allclose(poses[i], want_poses, atol=1e-13)
+            np.testing.assert_allclose(jac[i], np.stack(want_jac), atol=1e-13)
+            h = 1e-6
+            for j, step in enumerate(np.eye(2) * h):
+                up = np.stack(independent_links(regime, *(np.array([a1, a2]) + step), **kw)[1])
+                down = np.stack(independent_links(regime, *(np.array([a1, a2]) - step), **kw)[1])
+                np.testing.assert_allclose(djac[i, j], (up - down) / (2 * h), atol=1e-9)
+            want_omega = independent_omega(regime, a1, a2, **kw)
+            np.testing.assert_allclose(
+                omega[i], want_omega, atol=1e-12 * np.max(np.abs(want_omega))
+            )
+        if regime == "high_re":  # the middle link's own body
+            half = kw["length"] / (2 * (1 + 2 * kw["link_ratio"]))
+            major = half * (1 - kw["gap"] / 2)
+            minor = major / kw["aspect"]
+            mass = kw["rho_b"] * np.pi * major * minor
+            want = [mass, mass, mass * (major**2 + minor**2) / 4]
+            np.testing.assert_allclose(n.body_inertia(), want, rtol=1e-13)
 
 
 def test_densities_are_not_interchangeable():
@@ -324,3 +361,19 @@ def test_generated_code_is_named_and_labelled_by_its_variant():
         assert c_prefix(d.cache_inputs) == "_".join(["swimgeom", regime, *variant.values()])
         banner = f"Generated by swimgeom.derivation.codegen for {regime} ({option})."
         assert _generated_by(d) == banner
+
+
+def test_numeric_misuse_is_named():
+    from swimgeom.derivation.numeric import NumericSwimmer, evaluator_source, numeric_swimmer
+
+    low = numeric_swimmer("low_re")
+    with pytest.raises(ValueError, match="body_inertia is a high-Re quantity"):
+        low.body_inertia()
+    for bad in (np.nan, np.inf, [0.1, -np.inf]):
+        with pytest.raises(ValueError, match="must be finite"):
+            low.connection(bad, 0.2)
+        with pytest.raises(ValueError, match="must be finite"):
+            low.geometry(0.2, bad)
+    source = evaluator_source("low_re", {"drag_model": "rft"})
+    with pytest.raises(ValueError, match="generated code is for .*low_re.*, not high_re"):
+        NumericSwimmer("high_re", source, low.values)
