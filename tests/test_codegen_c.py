@@ -1,4 +1,5 @@
-"""The generated C, compiled with the system compiler, against the sympy expressions."""
+"""The generated C, compiled with the system compiler, against the sympy expressions (slow)
+and against the generated numpy module at random parameters (fast)."""
 
 import ctypes
 import shutil
@@ -10,8 +11,76 @@ import sympy as sp
 
 from swimgeom.derivation import derive
 from swimgeom.derivation.codegen import c_prefix, generate_c
+from swimgeom.derivation.numeric import numeric_swimmer
+from swimgeom.derivation.parameters import resolve, symbol_values
 
 CC = shutil.which("cc") or shutil.which("gcc")
+
+
+def compiled(tmp_path, d, optimise="-O2"):
+    """The derivation's generated C as a loaded shared library, with its parameter struct."""
+    assert CC, "a C compiler is required"
+    header, source = generate_c(d)
+    prefix = c_prefix(d.cache_inputs)
+    (tmp_path / f"{prefix}.h").write_text(header)
+    (tmp_path / f"{prefix}.c").write_text(source)
+    lib = tmp_path / "lib.so"
+    flags = ["-std=c99", optimise, "-Wall", "-Wextra", "-Werror", "-pedantic", "-shared", "-fPIC"]
+    subprocess.run([CC, *flags, "-o", str(lib), str(tmp_path / f"{prefix}.c"), "-lm"], check=True)
+
+    class P(ctypes.Structure):
+        _fields_ = [(s.name, ctypes.c_double) for s in d.free_parameters]
+
+    return ctypes.CDLL(str(lib)), P, prefix
+
+
+def call_geometry(fn, p, a1, a2):
+    """(status, A 3×2, [∂A/∂α1, ∂A/∂α2], M 2×2, [∂M/∂α1, ∂M/∂α2]) of ``<prefix>_geometry``."""
+    A, dA, M, dM = ((ctypes.c_double * n)() for n in (6, 12, 4, 8))
+    status = fn(ctypes.byref(p), ctypes.c_double(a1), ctypes.c_double(a2), A, dA, M, dM)
+    return (
+        status,
+        np.array(A).reshape(3, 2),
+        np.array(dA).reshape(2, 3, 2),
+        np.array(M).reshape(2, 2),
+        np.array(dM).reshape(2, 2, 2),
+    )
+
+
+@pytest.mark.parametrize(
+    "regime",
+    ["low_re", pytest.param("high_re", marks=pytest.mark.slow)],  # high Re: its C prints in 5 s
+)
+def test_c_matches_the_numpy_module_at_random_parameters(tmp_path, regime):
+    """Every C entry point that takes angles (geometry, connection) against the numpy module,
+    itself checked against SymPy and a hand-written assembly (test_derivation.py)."""
+    d = derive(regime)
+    so, P, prefix = compiled(tmp_path, d, optimise="-O0")
+    geometry, connection = so[f"{prefix}_geometry"], so[f"{prefix}_connection"]
+    rng = np.random.default_rng(5)
+    for _ in range(3):
+        params = {"length": rng.uniform(0.3, 4), "link_ratio": np.exp(rng.uniform(-1.5, 1.5))}
+        if regime == "low_re":
+            params.update(drag_ratio=rng.uniform(1.2, 6), drag_coefficient=rng.uniform(0.3, 3))
+        else:
+            params.update(aspect_ratio=rng.uniform(2, 20), fluid_density=rng.uniform(0.3, 3))
+            params.update(body_density=rng.uniform(0.3, 3), joint_gap=rng.uniform(0, 0.4))
+            params.update(added_mass=str(rng.choice(["paper", "potential_flow"])))
+        values = symbol_values(regime, resolve(regime, **params))
+        p = P(*[values[s.name] for s in d.free_parameters])
+        n = numeric_swimmer(regime, **params)
+        for a1, a2 in rng.uniform(-3, 3, size=(3, 2)):
+            status, A, dA, M, dM = call_geometry(geometry, p, a1, a2)
+            want = n.geometry(a1, a2)
+            scale = np.max(np.abs(want.M))
+            assert status == 0
+            np.testing.assert_allclose(A, want.A, atol=1e-12)
+            np.testing.assert_allclose(dA, want.dA, atol=1e-11)
+            np.testing.assert_allclose(M, want.M, atol=1e-12 * scale)
+            np.testing.assert_allclose(dM, want.dM, atol=1e-11 * scale)
+            only = (ctypes.c_double * 6)()
+            assert connection(ctypes.byref(p), ctypes.c_double(a1), ctypes.c_double(a2), only) == 0
+            np.testing.assert_allclose(np.array(only).reshape(3, 2), want.A, atol=1e-12)
 
 
 @pytest.mark.slow  # compiles and runs C for each regime
@@ -20,39 +89,9 @@ CC = shutil.which("cc") or shutil.which("gcc")
     [("low_re", {}), ("high_re", {}), ("high_re", {"added_mass": "potential_flow"})],
 )
 def test_c_matches_sympy(tmp_path, regime, options):
-    assert CC, "a C compiler is required"
     d = derive(regime, **options)
-    header, source = generate_c(d)
-    prefix = c_prefix(d.cache_inputs)
-    (tmp_path / f"{prefix}.h").write_text(header)
-    (tmp_path / f"{prefix}.c").write_text(source)
-    lib = tmp_path / "lib.so"
-    subprocess.run(
-        [
-            CC,
-            "-std=c99",
-            "-O2",
-            "-Wall",
-            "-Wextra",
-            "-Werror",
-            "-pedantic",
-            "-shared",
-            "-fPIC",
-            "-o",
-            str(lib),
-            str(tmp_path / f"{prefix}.c"),
-            "-lm",
-        ],
-        check=True,
-    )
-    so = ctypes.CDLL(str(lib))
-    params = list(d.free_parameters)
-
-    class P(ctypes.Structure):
-        _fields_ = [(s.name, ctypes.c_double) for s in params]
-
-    fn = getattr(so, f"{prefix}_geometry")
-    fn.restype = ctypes.c_int
+    so, P, prefix = compiled(tmp_path, d)
+    fn = so[f"{prefix}_geometry"]  # returns int, ctypes' default
     rng = np.random.default_rng(3)
     a1s, a2s = d.shape
     for trial in range(3):  # the defaults, then random values of every parameter symbol
@@ -61,7 +100,7 @@ def test_c_matches_sympy(tmp_path, regime, options):
             values = {
                 s: sp.Float(sp.N(v, 30) * rng.uniform(0.5, 2.0), 30) for s, v in values.items()
             }
-        p = P(*[float(values[s]) for s in params])
+        p = P(*[float(values[s]) for s in d.free_parameters])
         a_sym = d.local_connection.xreplace(values)
         m_sym = d.metric.xreplace(values)
         expected = {
@@ -73,21 +112,9 @@ def test_c_matches_sympy(tmp_path, regime, options):
             "dM2": m_sym.diff(a2s),
         }
         for a1, a2 in rng.uniform(-3, 3, size=(3, 2)):
-            A, dA, M, dM = (
-                (ctypes.c_double * 6)(),
-                (ctypes.c_double * 12)(),
-                (ctypes.c_double * 4)(),
-                (ctypes.c_double * 8)(),
-            )
-            assert fn(ctypes.byref(p), ctypes.c_double(a1), ctypes.c_double(a2), A, dA, M, dM) == 0
-            got = {
-                "A": np.array(A).reshape(3, 2),
-                "dA1": np.array(dA[:6]).reshape(3, 2),
-                "dA2": np.array(dA[6:]).reshape(3, 2),
-                "M": np.array(M).reshape(2, 2),
-                "dM1": np.array(dM[:4]).reshape(2, 2),
-                "dM2": np.array(dM[4:]).reshape(2, 2),
-            }
+            status, A, dA, M, dM = call_geometry(fn, p, a1, a2)
+            assert status == 0
+            got = {"A": A, "dA1": dA[0], "dA2": dA[1], "M": M, "dM1": dM[0], "dM2": dM[1]}
             at = {a1s: sp.Float(a1, 30), a2s: sp.Float(a2, 30)}
             for name, expr in expected.items():
                 ref = np.array(expr.evalf(30, subs=at), dtype=float)
