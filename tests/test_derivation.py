@@ -259,18 +259,20 @@ def test_metric_is_schur_complement_and_positive(models):
 
 
 def test_kinematic_snake_is_the_limit(derivation_cache):
-    snake = derive("low_re", drag_model="kinematic_snake").numeric()
-    for a1, a2 in [(0.9, -0.3), (-1.2, 0.5)]:
-        # the limit written out: lateral drag 1e8 times the longitudinal, no rotational drag
-        L = 1 / 6
-        c1, s1, c2, s2 = np.cos(a1), np.sin(a1), np.cos(a2), np.sin(a2)
-        j1 = np.array([[c1, -s1, L * s1, 0, 0], [s1, c1, -(1 + c1) * L, L, 0], [0, 0, 1, -1, 0]])
-        j2 = np.hstack([np.eye(3), np.zeros((3, 2))])
-        j3 = np.array([[c2, s2, L * s2, 0, 0], [-s2, c2, (1 + c2) * L, 0, L], [0, 0, 1, 0, 1]])
-        t = np.diag([1.0, 1e8, 0.0])
-        omega = sum(j.T @ t @ j for j in (j1, j2, j3))
-        near = np.linalg.solve(omega[:3, :3], omega[:3, 3:])
-        np.testing.assert_allclose(snake.connection(a1, a2), near, atol=1e-6)
+    """Against RFT links with lateral drag 1e8 times the longitudinal and no rotational drag,
+    for equal and unequal links. (Three no-slip constraints fix ξ whatever their weights, so
+    the constraint's scale k·L itself cannot matter.)"""
+    for ratio in (1.0, 2.5):
+        snake = derive("low_re", drag_model="kinematic_snake").numeric(link_ratio=ratio)
+        L = 1 / (2 * (1 + 2 * ratio))
+        for a1, a2 in [(0.9, -0.3), (-1.2, 0.5)]:
+            _, jacobians, _ = independent_links("low_re", a1, a2, link_ratio=ratio)
+            omega = sum(
+                j.T @ np.diag([h, 1e8 * h, 0.0]) @ j
+                for j, h in zip(jacobians, (ratio * L, L, ratio * L), strict=True)
+            )
+            near = np.linalg.solve(omega[:3, :3], omega[:3, 3:])
+            np.testing.assert_allclose(snake.connection(a1, a2), near, atol=1e-6)
 
 
 def test_bad_input_is_named():

@@ -11,9 +11,9 @@ from swimgeom.derivation import kinematics as kin
 
 CHAINS = [  # (half-lengths, base); SymPy's simplification grows fast with the chain's length
     ((0.2, 0.35, 0.25), 0),  # the tail as base
+    ((0.2, 0.35, 0.25), 2),  # the head as base
     ((0.3, 0.2, 0.45, 0.25), 1),
     ((0.15, 0.35, 0.2, 0.3, 0.1), 2),
-    pytest.param((0.3, 0.2, 0.45, 0.25), 3, marks=pytest.mark.slow),  # the head as base
 ]
 
 
