@@ -70,6 +70,18 @@ def test_chain_poses_angles_and_jacobians_match_numeric_kinematics(half, base):
             np.testing.assert_allclose(got_v, want_v, atol=1e-8)
 
 
+def test_poses_of_a_longer_chain_with_the_head_as_base():
+    """Three tail-ward steps (its Jacobians would take SymPy half a minute)."""
+    half = [sp.Rational(3, 10), sp.Rational(1, 5), sp.Rational(9, 20), sp.Rational(1, 4)]
+    phi_s = sp.symbols("phi1:4", real=True)
+    poses = kin.link_poses(half, phi_s, 3)
+    phi = np.array([0.7, -1.1, 0.4])
+    want = centres([float(h) for h in half], phi, 3)
+    for g, w in zip(poses, want, strict=True):
+        got = np.array(g.evalf(subs=dict(zip(phi_s, phi, strict=True))), dtype=float)
+        np.testing.assert_allclose(got, matrix(*w), atol=1e-13)
+
+
 def test_se2_inverse_is_the_inverse():
     x, y, t = sp.symbols("x y theta", real=True)
     g = kin.se2(x, y, t)
@@ -84,6 +96,7 @@ def test_se2_inverse_is_the_inverse():
     [
         (2, 1, "a chain of 4 links needs 3 joint angles, got 2"),
         (3, 4, "base link index must be in [0, 3], got 4"),
+        (3, 7, "base link index must be in [0, 3], got 7"),
         (3, -1, "base link index must be in [0, 3], got -1"),
     ],
 )
