@@ -134,7 +134,8 @@ def _divide_monomial(p: sp.Poly, monomial: tuple[int, ...]) -> sp.Poly:
 
 
 def _integer_gcd(polys: Sequence[sp.Poly]) -> sp.Poly:
-    """gcd of polynomials with rational coefficients (up to a constant), by modgcd over ZZ."""
+    """gcd of nonzero polynomials with rational coefficients (up to a constant), by modgcd
+    over ZZ."""
     gens = polys[0].gens
     ring, *_ = sp.ring([str(g) for g in gens], sp.ZZ)
 
@@ -146,4 +147,4 @@ def _integer_gcd(polys: Sequence[sp.Poly]) -> sp.Poly:
         if g.is_ground:
             break
         g = modgcd_multivariate(g, integer(p))[0]
-    return sp.Poly.from_dict(dict(g.to_dict()) or {(0,) * len(gens): 1}, *gens, domain="QQ")
+    return sp.Poly.from_dict(dict(g.to_dict()), *gens, domain="QQ")
