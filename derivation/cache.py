@@ -3,7 +3,7 @@
 Location: ``$SWIMGEOM_CACHE`` if set and not empty, else ``results/cache/derivation`` under the
 working directory. An entry ``<name>-<key>.json`` holds {"format", "name", "key", "inputs",
 "payload", "sha256"}; the key changes whenever the inputs (regime, structural options), the
-SymPy version or a source file the derivation executes (:data:`FINGERPRINTED`) change, so
+SymPy version or a source file that computes the entry (:data:`FINGERPRINTED`) change, so
 stale entries are never read.
 
 Nothing in the cache can run code: payloads are JSON (expression trees decoded through a
@@ -37,12 +37,13 @@ def cache_dir() -> Path:
     return Path(value) if value else Path.cwd() / "results" / "cache" / "derivation"
 
 
-#: the modules whose code decides what a cache entry holds (the derivation, its simplification,
-#: the code printers, the parameter table and the entry formats); editing any other module of
-#: the package (the CLI, the numeric evaluator, the checker) keeps the cache valid
-FINGERPRINTED = (
+#: the modules whose code decides what a cache entry holds, by artefact: a derivation (the
+#: derivation, its simplification, the parameter table and the entry formats), and the numpy
+#: module generated from it (those and the code printers); editing any other module of the
+#: package (the CLI, the numeric evaluator, the checker) keeps the cache valid, and editing the
+#: printers keeps the derivations
+_DERIVATION_SOURCES = (
     "cache.py",
-    "codegen.py",
     "connection.py",
     "kinematics.py",
     "parameters.py",
@@ -51,19 +52,23 @@ FINGERPRINTED = (
     "tensors.py",
     "trigpoly.py",
 )
+FINGERPRINTED = {"derivation": _DERIVATION_SOURCES, "numpy": (*_DERIVATION_SOURCES, "codegen.py")}
 
 
-def source_fingerprint() -> str:
+def source_fingerprint(artefact: str = "derivation") -> str:
     h = hashlib.sha256()
-    for name in FINGERPRINTED:
+    for name in FINGERPRINTED[artefact]:
         h.update(name.encode())
         h.update((_SOURCE_DIR / name).read_bytes())
     return h.hexdigest()
 
 
 def key(inputs: dict[str, Any]) -> str:
+    """An entry's key: its inputs (``artefact`` "numpy" for generated code, else a derivation),
+    the SymPy version and the fingerprint of the sources that artefact depends on."""
+    source = source_fingerprint(inputs.get("artefact", "derivation"))
     blob = json.dumps(
-        {"inputs": inputs, "sympy": version("sympy"), "source": source_fingerprint(), "v": FORMAT},
+        {"inputs": inputs, "sympy": version("sympy"), "source": source, "v": FORMAT},
         sort_keys=True,
     )
     return hashlib.sha256(blob.encode()).hexdigest()[:20]

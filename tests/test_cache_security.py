@@ -300,21 +300,31 @@ def test_entries_are_keyed_by_sympy_version_and_source(tmp_path, monkeypatch):
     assert cache.key(LOW) == before
     (source / "cli.py").write_text((source / "cli.py").read_text() + "\n# a help text edited\n")
     assert cache.key(LOW) == before  # the CLI is not part of what an entry holds
+    numpy_before = cache.key(LOW_NUMPY)
+    (source / "codegen.py").write_text((source / "codegen.py").read_text() + "\n# edited\n")
+    assert cache.key(LOW) == before  # the printers: the generated code only
+    assert cache.key(LOW_NUMPY) != numpy_before
+    numpy_before = cache.key(LOW_NUMPY)
     (source / "tensors.py").write_text((source / "tensors.py").read_text() + "\n# edited\n")
-    assert cache.key(LOW) != before
+    assert cache.key(LOW) != before and cache.key(LOW_NUMPY) != numpy_before
 
 
 def test_fingerprint_covers_every_module_the_derivation_imports():
-    """Every derivation module imported by derive() + codegen is fingerprinted."""
+    """Every derivation module imported by derive() is in the derivation's fingerprint, and
+    with codegen's in the generated code's."""
     import subprocess
     import sys
 
-    code = (
-        "import sys; from swimgeom.derivation import derive, codegen; "
-        "d = derive('low_re'); codegen.generate_numpy(d); "
-        "print(' '.join(sorted(m.split('.')[-1] for m in sys.modules "
-        "if m.startswith('swimgeom.derivation.'))))"
-    )
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
-    imported = {f"{m}.py" for m in out.stdout.split()}
-    assert imported - {"numeric.py", "codecheck.py"} <= set(cache.FINGERPRINTED), imported
+    def imported(code):
+        code += (
+            "; print(' '.join(sorted(m.split('.')[-1] for m in sys.modules "
+            "if m.startswith('swimgeom.derivation.'))))"
+        )
+        run = [sys.executable, "-c", "import sys; from swimgeom.derivation import " + code]
+        out = subprocess.run(run, capture_output=True, text=True, check=True)
+        return {f"{m}.py" for m in out.stdout.split()}
+
+    alone = imported("derive; derive('low_re')")
+    assert alone == set(cache.FINGERPRINTED["derivation"]), alone
+    both = imported("derive, codegen; codegen.generate_numpy(derive('low_re'))")
+    assert both == set(cache.FINGERPRINTED["numpy"]), both
