@@ -95,6 +95,7 @@ def test_se2_inverse_is_the_inverse():
     "angles,base,message",
     [
         (2, 1, "a chain of 4 links needs 3 joint angles, got 2"),
+        (4, 1, "a chain of 4 links needs 3 joint angles, got 4"),
         (3, 4, "base link index must be in [0, 3], got 4"),
         (3, 7, "base link index must be in [0, 3], got 7"),
         (3, -1, "base link index must be in [0, 3], got -1"),
