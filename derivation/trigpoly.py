@@ -61,7 +61,7 @@ class TrigRing:
             for m, cf in expansions:
                 out[tuple(m)] += cf
         terms = {m: c for m, c in out.items() if c}
-        return sp.Poly.from_dict(terms or {(0,) * len(self.gens): 0}, *self.gens, domain="QQ")
+        return sp.Poly.from_dict(terms, *self.gens, domain="QQ")  # {} is the zero polynomial
 
     def d_dangle(self, p: sp.Poly, j: int) -> sp.Poly:
         """Exact ∂p/∂α_j, reduced: ∂(s^a c^b)/∂α = a s^(a−1) c^(b+1) − b s^(a+1) c^(b−1)
@@ -76,9 +76,7 @@ class TrigRing:
                     m[up] += 1
                     out[tuple(m)] += coeff * (sign * power)
         terms = {m: c for m, c in out.items() if c}
-        return self.reduce(
-            sp.Poly.from_dict(terms or {(0,) * len(self.gens): 0}, *self.gens, domain="QQ")
-        )
+        return self.reduce(sp.Poly.from_dict(terms, *self.gens, domain="QQ"))
 
     def expr(self, p: sp.Poly) -> sp.Expr:
         """Back to sin/cos of the angles, collected by trigonometric monomial.

@@ -52,6 +52,16 @@ def test_angle_derivative_matches_sympy(k, j):
     np.testing.assert_allclose(values(got, rng), want, rtol=1e-11, atol=1e-11)
 
 
+def test_identities_reduce_to_the_zero_polynomial():
+    pythagoras = sp.sin(A1) ** 2 + sp.cos(A1) ** 2 - 1
+    double = sp.sin(2 * A2) - 2 * sp.sin(A2) * sp.cos(A2)
+    for expr in (pythagoras, K * double**3, sp.Integer(0)):
+        p = RING.poly(expr)
+        assert p.is_zero and p.gens == RING.gens
+    assert RING.d_dangle(RING.poly(K * R + 3), 0).is_zero
+    assert RING.expr(RING.poly(pythagoras)) == 0
+
+
 def test_what_is_not_a_trigonometric_polynomial_is_refused():
     for expr in (sp.sin(A1 / 2), sp.cos(K) * sp.sin(A1)):
         with pytest.raises(ValueError, match="not a polynomial in sin/cos"):
