@@ -399,3 +399,16 @@ def test_grid_refuses_what_is_not_a_grid():
     h = original(derive("low_re").numeric(), 0.3, 0.2)
     with pytest.raises(dataclasses.FrozenInstanceError):
         h.curl = None
+
+
+def test_a_body_velocity_that_is_not_finite_is_refused():
+    """A singular shape on the stroke (NaN or inf in ξ) raises instead of integrating."""
+    for bad in (np.nan, np.inf):
+
+        def xi(r, rdot, bad=bad):
+            out = np.zeros((len(np.atleast_2d(r)), 3))
+            out[-1, 1] = bad
+            return out
+
+        with pytest.raises(ValueError, match="body velocity is not finite along the stroke"):
+            gait.integrate(xi, strokes.circle((0, 0), 0.5))

@@ -1,6 +1,8 @@
 """The Purcell sweep's exact peak and reversal (issue 16): independent checks of Δx(a), its
 sensitivity, and the roots the summary and the paper quote."""
 
+import types
+
 import numpy as np
 import pytest
 
@@ -105,3 +107,23 @@ def test_a_tolerance_below_roundoff_is_met_at_roundoff():
     np.testing.assert_allclose(tight, loose, rtol=0, atol=1e-13)
     assert purcell._converged(np.array([1.0]), np.array([1.0 + 1e-14]), 1e-300)
     assert not purcell._converged(np.array([1.0]), np.array([1.0 + 1e-13]), 1e-300)
+
+
+def test_refinement_that_never_agrees_is_reported_not_returned(monkeypatch):
+    """Results that change at every refinement (noise) end in a RuntimeError naming the
+    amplitude and the tolerance, never in a returned number."""
+    rng = np.random.default_rng(0)
+    monkeypatch.setattr(purcell, "_edge_pass", lambda *args: rng.normal(size=6))
+    with pytest.raises(RuntimeError, match="Purcell displacement at a = 0.7 did not converge"):
+        purcell.displacement(None, 0.7, 1.0)
+
+    def noise(numeric, a1, a2):
+        n = len(a1)
+        return types.SimpleNamespace(
+            fields=rng.normal(size=(n, 3, 2)), curl=rng.normal(size=(n, 3))
+        )
+
+    coords = types.SimpleNamespace(grid=types.SimpleNamespace(axis=np.linspace(-1, 1, 5)))
+    coords.height_functions = noise
+    with pytest.raises(RuntimeError, match="optimized BVI at a = 0.7 did not converge to 1e-09"):
+        purcell.bvi(coords, None, 0.7, 1.0, tol=1e-9)
