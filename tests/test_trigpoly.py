@@ -82,3 +82,22 @@ def test_cancelling_a_monomial_only_and_nothing():
     coprime = [poly(s + 1), poly(c)]
     nums, den = cancel_common_factor(coprime, poly(2 * R + 4))
     assert [n.as_expr() for n in nums] == [(s + 1) / 2, c / 2] and den.as_expr() == R + 2
+
+
+def test_the_gcd_takes_every_entry_into_account():
+    """A factor shared by all numerators but not by D, or by D and all numerators but the
+    first, is not cancelled (cosmic-ray survivors: the gcd skipped D or the first numerator)."""
+    s, c = RING.sines[0], RING.cosines[1]
+    f, g = s + c + 1, c + K + 2
+
+    def poly(e):
+        return sp.Poly(e, *RING.gens, domain="QQ")
+
+    for tops, bottom in (
+        ([f * g * (s - 3), f * g * (c + 5)], f * (s * c + 7)),
+        ([f * (s - 3), f * g * (c + 5)], f * g * (s * c + 7)),
+    ):
+        nums, den = cancel_common_factor([poly(e) for e in tops], poly(bottom))
+        assert sp.cancel(den.as_expr() * f / bottom).is_number  # D/f: only f was cancelled
+        for e, n in zip(tops, nums, strict=True):
+            assert sp.cancel(n.as_expr() / den.as_expr() - e / bottom) == 0
