@@ -1,6 +1,7 @@
 """Analysis: gait integration, Stokes, small-stroke limit, optimized coordinates, paper claims."""
 
 import dataclasses
+import types
 
 import numpy as np
 import pytest
@@ -412,3 +413,45 @@ def test_a_body_velocity_that_is_not_finite_is_refused():
 
         with pytest.raises(ValueError, match="body velocity is not finite along the stroke"):
             gait.integrate(xi, strokes.circle((0, 0), 0.5))
+
+
+def test_summary_errors_are_over_the_amplitudes_up_to_the_limit():
+    """Relative errors of each estimate over 0 < a ≤ limit (edge included), None without such
+    amplitudes; the sampled peak is the amplitude of the largest displacement."""
+    rows = [
+        {"amplitude": a, "dx": dx, **{k: dx * (1 + e) for k in analysis_columns()}}
+        for a, dx, e in [(0.0, 0.0, 9.0), (0.5, 0.1, 0.01), (1.0, 0.3, -0.02), (1.5, 0.2, 0.5)]
+    ]
+    s = analysis.summarize(rows, accuracy_limit=1.0)
+    for k in analysis_columns():
+        assert s[summary_key(k)] == pytest.approx(0.02)
+    assert s["sampled_peak_amplitude"] == 1.0 and s["accuracy_amplitude_limit"] == 1.0
+    wide = analysis.summarize(rows, accuracy_limit=1.5)
+    assert wide[summary_key("bvi_x_original")] == pytest.approx(0.5)
+    none = analysis.summarize(rows[:1], accuracy_limit=1.0)
+    assert all(none[summary_key(k)] is None for k in analysis_columns())
+
+
+def analysis_columns():
+    return ("bvi_x_optimized", "bvi_x_original", "cbvi_x_original", "cbvi_x_optimized")
+
+
+def summary_key(column):
+    """The summary's name for the error of a sweep column: bvi_x_original → bvi_original."""
+    return "max_rel_error_" + column.replace("_x_", "_")
+
+
+@pytest.mark.parametrize(
+    "order,limit,message",
+    [
+        (0, 1.0, "Fourier order must be an integer ≥ 1, got 0"),
+        (1.5, 1.0, "Fourier order must be an integer ≥ 1, got 1.5"),
+        (3, 0.0, r"joint limit 0.0 must be in \(0, 2\] \(the coordinate grid\)"),
+        (3, 2.5, r"joint limit 2.5 must be in \(0, 2\]"),
+    ],
+)
+def test_optimal_stroke_run_refuses_bad_settings_first(order, limit, message, tmp_path):
+    coords = types.SimpleNamespace(grid=types.SimpleNamespace(half_width=2.0))
+    with pytest.raises(ValueError, match=message):
+        analysis.run_optimal_strokes("low_re", {}, coords, order, limit, 1e-8, tmp_path / "o")
+    assert not list(tmp_path.iterdir())

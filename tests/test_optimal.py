@@ -241,3 +241,9 @@ def test_winding_numbers_tell_repeats_from_figure_eights():
     # a bow tie: two triangles of area 1 each in a hull of area 4 (the grid count: ~1 %)
     bow = np.array([[-1.0, -1.0], [1.0, 1.0], [1.0, -1.0], [-1.0, 1.0]])
     assert is_crossed(bow) and abs(hull_deficit(bow) - 0.5) < 0.01
+
+
+def test_an_unknown_objective_is_refused(low_re):
+    _, _, objective, _ = low_re
+    with pytest.raises(ValueError, match="objective kind must be 'efficiency' or 'displacement'"):
+        optimal.optimize_stroke(objective, "speed", np.pi, 1.0)
