@@ -136,3 +136,20 @@ def test_singular_shapes_raise_in_the_api():
     snake = numeric_swimmer("low_re", drag_model="kinematic_snake")
     with pytest.raises(SingularShape, match=r"at \(alpha1, alpha2\) = \(0.5, 0.5\) \(1 of 2"):
         snake.connection(np.array([0.1, 0.5]), np.array([0.3, 0.5]))
+
+
+def test_coordinates_of_another_shape_or_swimmer_are_refused(tmp_path, coords, capsys):
+    arrays = dict(np.load(coords))
+    arrays["beta_y"] = arrays["beta_y"][:-1]
+    cropped = tmp_path / "cropped.npz"
+    np.savez(cropped, **arrays)
+    out = str(tmp_path / "f.npz")
+    assert main(["fields", "low_re", "--coordinates", str(cropped), "--out", out]) == 2
+    assert (
+        "is not a valid optimized-coordinates file: β arrays are not 9×9" in capsys.readouterr().err
+    )
+    for argv in (["high_re"], ["low_re", "--param", "drag_ratio=3"]):
+        assert main(["fields", *argv, "--coordinates", str(coords), "--out", out]) == 2
+        err = capsys.readouterr().err
+        assert f"{coords} was made for low_re with" in err and "rerun the optimize step" in err
+    assert not (tmp_path / "f.npz").exists()

@@ -144,3 +144,57 @@ def test_a_decoupled_point_builds_its_own_table():
     got = study.evaluate("low_re", params, ["purcell"], settings, lambda m: None)["quantities"]
     assert abs(got["purcell_peak_dx"] - 0.0442) < 2e-4
     assert abs(got["purcell_peak_amplitude"] - 1.400) < 5e-3
+
+
+def test_table_refuses_what_is_not_one_study(tmp_path):
+    """Unreadable, foreign or inconsistent point files are refused by name before a table is
+    written; the cell format is the point names' (2 → 2.0, None → empty)."""
+    table, meta = tmp_path / "t.csv", tmp_path / "t.json"
+
+    def point(name, **changes):
+        record = {
+            "point": {"link_ratio": 1.0},
+            "varied": ["link_ratio"],
+            "quantity_groups": ["purcell"],
+            "quantities": {},
+            "settings": {"tolerance": 1e-9},
+            "regime": "low_re",
+            **changes,
+        }
+        path = tmp_path / name
+        path.write_text(json.dumps(record))
+        return path
+
+    good = point("good.json")
+    garbage = tmp_path / "garbage.json"
+    garbage.write_text("{not json")
+    listed = tmp_path / "list.json"
+    listed.write_text("[1, 2]")
+    cases = [
+        ([], "a study table needs at least one point"),
+        ([garbage], "garbage.json: cannot be read"),
+        ([tmp_path / "missing.json"], "missing.json: cannot be read"),
+        ([listed], "not a point file of `swimgeom study-point`"),
+        ([good, point("tol.json", settings={"tolerance": 1e-8})], "with other settings than"),
+        ([good, point("high.json", regime="high_re")], "with other settings than"),
+        ([good, point("groups.json", quantity_groups=["strokes"])], "a point of another study"),
+    ]
+    for points, message in cases:
+        with pytest.raises(ValueError, match=message):
+            study.run_table(points, "link_ratio", table, meta)
+    assert not table.exists() and not meta.exists()
+    assert (study.cell(None), study.cell(2), study.cell(0.5), study.cell("rft")) == (
+        "",
+        "2.0",
+        "0.5",
+        "rft",
+    )
+    assert study.cell(True) == "True"
+
+
+def test_optimum_needs_four_finite_samples():
+    x = np.array([0.5, 1.0, 1.5, 2.0, 2.5])
+    y = -((x - 1.4) ** 2)
+    assert study.optimum(x, y) is not None
+    assert study.optimum(x[:3], y[:3]) is None
+    assert study.optimum(x, np.where(x == 2.5, np.nan, y)) is None
