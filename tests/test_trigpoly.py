@@ -79,6 +79,8 @@ def test_cancelling_a_monomial_only_and_nothing():
     nums, den = cancel_common_factor(tops, poly(-4 * s * c * K * (c + R)))
     assert [n.as_expr() for n in nums] == [-(s**2 + s) / 4, 0, -3 * c * K / 4]
     assert den.as_expr() == c + R
+    nums, den = cancel_common_factor([poly(0), poly(0)], poly(6 * s * (c + R)))  # A ≡ 0
+    assert [n.is_zero for n in nums] == [True, True] and den.as_expr() == 1  # 0/1
     coprime = [poly(s + 1), poly(c)]
     nums, den = cancel_common_factor(coprime, poly(2 * R + 4))
     assert [n.as_expr() for n in nums] == [(s + 1) / 2, c / 2] and den.as_expr() == R + 2
