@@ -120,3 +120,14 @@ def test_c_matches_sympy(tmp_path, regime, options):
                 ref = np.array(expr.evalf(30, subs=at), dtype=float)
                 scale = max(1.0, float(np.max(np.abs(ref))))
                 np.testing.assert_allclose(got[name], ref, atol=1e-11 * scale, err_msg=name)
+
+
+def test_trig_forms_are_read_only():
+    """The CSE'd forms the C and JavaScript printers share cannot be changed by either."""
+    import dataclasses
+
+    from swimgeom.derivation.codegen import trig_forms
+
+    forms = trig_forms(derive("low_re"))
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        forms.n_coefficients = 0
