@@ -85,3 +85,13 @@ def test_mismatched_and_singular_systems_are_refused():
     omega = assemble(jac, [sp.diag(0, 1, 0), sp.zeros(3)])  # no longitudinal drag anywhere
     with pytest.raises(ValueError, match="singular at every shape: no local connection"):
         connection_and_metric(omega, [phi], [])
+
+
+def test_the_closed_form_is_read_only():
+    import dataclasses
+
+    phi = sp.symbols("phi1", real=True)
+    jac = kin.chain_jacobians((1, 1), [phi], 0)
+    form = connection_and_metric(assemble(jac, [sp.diag(1, 2, 1), sp.diag(1, 3, 1)]), [phi], [])
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        form.denominator = sp.Integer(1)
