@@ -82,6 +82,8 @@ def test_mismatched_and_singular_systems_are_refused():
     jac = kin.chain_jacobians((1, 1), [phi], 0)
     with pytest.raises(ValueError, match="2 link Jacobians but 1 link tensors"):
         assemble(jac, [sp.eye(3)])
+    with pytest.raises(ValueError, match="1 link Jacobians but 2 link tensors"):
+        assemble(jac[:1], [sp.eye(3), sp.eye(3)])
     omega = assemble(jac, [sp.diag(0, 1, 0), sp.zeros(3)])  # no longitudinal drag anywhere
     with pytest.raises(ValueError, match="singular at every shape: no local connection"):
         connection_and_metric(omega, [phi], [])
