@@ -315,16 +315,15 @@ def test_fingerprint_covers_every_module_the_derivation_imports():
     import subprocess
     import sys
 
-    def imported(code):
-        code += (
-            "; print(' '.join(sorted(m.split('.')[-1] for m in sys.modules "
-            "if m.startswith('swimgeom.derivation.'))))"
-        )
-        run = [sys.executable, "-c", "import sys; from swimgeom.derivation import " + code]
-        out = subprocess.run(run, capture_output=True, text=True, check=True)
-        return {f"{m}.py" for m in out.stdout.split()}
-
-    alone = imported("derive; derive('low_re')")
+    listed = (
+        "print(' '.join(sorted(m.split('.')[-1] for m in sys.modules "
+        "if m.startswith('swimgeom.derivation.'))))"
+    )
+    code = (
+        f"import sys; from swimgeom.derivation import derive; d = derive('low_re'); {listed}; "
+        f"from swimgeom.derivation import codegen; codegen.generate_numpy(d); {listed}"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    alone, both = ({f"{m}.py" for m in line.split()} for line in out.stdout.splitlines())
     assert alone == set(cache.FINGERPRINTED["derivation"]), alone
-    both = imported("derive, codegen; codegen.generate_numpy(derive('low_re'))")
     assert both == set(cache.FINGERPRINTED["numpy"]), both

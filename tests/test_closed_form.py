@@ -20,6 +20,7 @@ CHAINS = {  # half-lengths, base link, drag scale (a symbol k = 1.7 in the coeff
         sp.Integer(1),
     ),
 }
+SLOW = {"four links"}  # 4 s
 
 
 def numeric_a_and_m(omega):
@@ -27,7 +28,9 @@ def numeric_a_and_m(omega):
     return a, omega[3:, 3:] - omega[3:, :3] @ a
 
 
-@pytest.mark.parametrize("name", CHAINS)
+@pytest.mark.parametrize(
+    "name", [pytest.param(n, marks=pytest.mark.slow) if n in SLOW else n for n in CHAINS]
+)
 def test_closed_form_matches_numeric_linear_algebra_and_differences(name):
     half, base, scale = CHAINS[name]
     phi = sp.symbols(f"phi1:{len(half)}", real=True)

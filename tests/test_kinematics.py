@@ -9,11 +9,12 @@ from scipy.linalg import expm
 
 from swimgeom.derivation import kinematics as kin
 
-CHAINS = [  # (half-lengths, base); SymPy's simplification grows fast with the chain's length
-    ((0.2, 0.35, 0.25), 0),  # the tail as base
+SLOW = pytest.mark.slow  # SymPy's simplification of the longer chains: 2–4 s each
+CHAINS = [  # (half-lengths, base)
     ((0.2, 0.35, 0.25), 2),  # the head as base
-    ((0.3, 0.2, 0.45, 0.25), 1),
-    ((0.15, 0.35, 0.2, 0.3, 0.1), 2),
+    pytest.param((0.2, 0.35, 0.25), 0, marks=SLOW),  # the tail as base
+    pytest.param((0.3, 0.2, 0.45, 0.25), 1, marks=SLOW),
+    pytest.param((0.15, 0.35, 0.2, 0.3, 0.1), 2, marks=SLOW),
 ]
 
 
@@ -70,6 +71,7 @@ def test_chain_poses_angles_and_jacobians_match_numeric_kinematics(half, base):
             np.testing.assert_allclose(got_v, want_v, atol=1e-8)
 
 
+@pytest.mark.slow  # 1.4 s of SymPy
 def test_poses_of_a_longer_chain_with_the_head_as_base():
     """Three tail-ward steps (its Jacobians would take SymPy half a minute)."""
     half = [sp.Rational(3, 10), sp.Rational(1, 5), sp.Rational(9, 20), sp.Rational(1, 4)]
