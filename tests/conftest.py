@@ -1,6 +1,7 @@
 import os
 import shutil
 
+import numpy as np
 import pytest
 
 
@@ -46,3 +47,25 @@ def models(derivation_cache):
         "high_re": numeric_swimmer("high_re"),
         "high_re_pf": numeric_swimmer("high_re", added_mass="potential_flow"),
     }
+
+
+def _random_parameters(regime: str, rng) -> dict:
+    """Every numeric parameter of a regime drawn over its useful range (unequal links,
+    densities other than 1 and ρ ≠ ρ_b, a drag coefficient ≠ 1, either added mass, a gap)."""
+    params = {
+        "length": float(rng.uniform(0.2, 5.0)),
+        "link_ratio": float(np.exp(rng.uniform(np.log(0.2), np.log(5.0)))),
+    }
+    if regime == "low_re":
+        r, c = float(rng.uniform(1.2, 6.0)), float(rng.uniform(0.3, 3.0))
+        return {**params, "drag_ratio": r, "drag_coefficient": c}
+    aspect, rho, rho_b = (float(v) for v in rng.uniform([2, 0.3, 0.3], [20, 3, 3]))
+    params.update(aspect_ratio=aspect, fluid_density=rho, body_density=rho_b)
+    params.update(added_mass=str(rng.choice(["paper", "potential_flow"])))
+    return {**params, "joint_gap": float(rng.uniform(0, 0.4))}
+
+
+@pytest.fixture(scope="session")
+def random_parameters():
+    """``random_parameters(regime, rng)``: a random draw of a regime's numeric parameters."""
+    return _random_parameters

@@ -51,7 +51,7 @@ def call_geometry(fn, p, a1, a2):
     "regime",
     ["low_re", pytest.param("high_re", marks=pytest.mark.slow)],  # high Re: its C prints in 5 s
 )
-def test_c_matches_the_numpy_module_at_random_parameters(tmp_path, regime):
+def test_c_matches_the_numpy_module_at_random_parameters(tmp_path, regime, random_parameters):
     """Every C entry point that takes angles (geometry, connection) against the numpy module,
     itself checked against SymPy and a hand-written assembly (test_derivation.py)."""
     d = derive(regime)
@@ -59,13 +59,7 @@ def test_c_matches_the_numpy_module_at_random_parameters(tmp_path, regime):
     geometry, connection = so[f"{prefix}_geometry"], so[f"{prefix}_connection"]
     rng = np.random.default_rng(5)
     for _ in range(3):
-        params = {"length": rng.uniform(0.3, 4), "link_ratio": np.exp(rng.uniform(-1.5, 1.5))}
-        if regime == "low_re":
-            params.update(drag_ratio=rng.uniform(1.2, 6), drag_coefficient=rng.uniform(0.3, 3))
-        else:
-            params.update(aspect_ratio=rng.uniform(2, 20), fluid_density=rng.uniform(0.3, 3))
-            params.update(body_density=rng.uniform(0.3, 3), joint_gap=rng.uniform(0, 0.4))
-            params.update(added_mass=str(rng.choice(["paper", "potential_flow"])))
+        params = random_parameters(regime, rng)
         values = symbol_values(regime, resolve(regime, **params))
         p = P(*[values[s.name] for s in d.free_parameters])
         n = numeric_swimmer(regime, **params)

@@ -102,24 +102,14 @@ def test_symbolic_matches_independent_numeric(models, name, regime, kw):
         )
 
 
-def random_parameters(regime: str, rng) -> tuple[dict, dict]:
-    """(user parameters, the matching keyword arguments of independent_omega)."""
-    length = float(rng.uniform(0.2, 5.0))
-    ratio = float(np.exp(rng.uniform(np.log(0.2), np.log(5.0))))
+def independent_kwargs(regime: str, params: dict) -> dict:
+    """The keyword arguments of independent_omega for the same user parameters."""
+    kw = {"length": params["length"], "link_ratio": params["link_ratio"]}
     if regime == "low_re":
-        r, c = float(rng.uniform(1.2, 6.0)), float(rng.uniform(0.3, 3.0))
-        return (
-            {"length": length, "link_ratio": ratio, "drag_ratio": r, "drag_coefficient": c},
-            {"length": length, "link_ratio": ratio, "r": r, "k": 2 * c},
-        )
-    aspect, rho, rho_b = (float(v) for v in rng.uniform([2, 0.3, 0.3], [20, 3, 3]))
-    mass = str(rng.choice(["paper", "potential_flow"]))
-    kappa = 1.0 if mass == "paper" else np.pi / 8
-    params = {"length": length, "link_ratio": ratio, "aspect_ratio": aspect, "fluid_density": rho}
-    gap = float(rng.uniform(0, 0.4))
-    params.update(body_density=rho_b, added_mass=mass, joint_gap=gap)
-    kw = {"length": length, "link_ratio": ratio, "aspect": aspect, "rho": rho, "rho_b": rho_b}
-    return params, {**kw, "kappa": kappa, "gap": gap}
+        return {**kw, "r": params["drag_ratio"], "k": 2 * params["drag_coefficient"]}
+    kappa = 1.0 if params["added_mass"] == "paper" else np.pi / 8
+    kw.update(aspect=params["aspect_ratio"], rho=params["fluid_density"], kappa=kappa)
+    return {**kw, "rho_b": params["body_density"], "gap": params["joint_gap"]}
 
 
 def independent_geometry(regime, a1, a2, h=1e-6, **kw):
@@ -139,7 +129,7 @@ def independent_geometry(regime, a1, a2, h=1e-6, **kw):
 
 
 @pytest.mark.parametrize("regime", ["low_re", "high_re"])
-def test_every_array_at_random_parameters(regime):
+def test_every_array_at_random_parameters(regime, random_parameters):
     """A, ∂A/∂α1, ∂A/∂α2, M, ∂M/∂α1, ∂M/∂α2, the link poses, Jacobians and their
     α-derivatives, Ω and the body inertia of the generated numpy code at random shapes and
     random parameters (unequal links, densities other than 1, ρ ≠ ρ_b, drag coefficient ≠ 1,
@@ -149,7 +139,8 @@ def test_every_array_at_random_parameters(regime):
 
     rng = np.random.default_rng(11)
     for _ in range(4):
-        params, kw = random_parameters(regime, rng)
+        params = random_parameters(regime, rng)
+        kw = independent_kwargs(regime, params)
         n = numeric_swimmer(regime, **params)
         g_all = n.geometry(*SHAPES[:3].T)
         poses, (jac, djac), omega = (
