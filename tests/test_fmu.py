@@ -417,6 +417,30 @@ def test_build_refuses_tables_of_two_designs(
     assert not list(tmp_path.iterdir())  # nothing written
 
 
+def test_build_refuses_coupled_tables_of_two_joint_gaps(built, tmp_path, monkeypatch):
+    """The FMU has one joint_gap, so both coupled regimes' files must share it. Each
+    connection table is refused unless made for its coordinates' parameters, so two gaps get
+    this far only with two real tables of different gaps (minutes of solver time); here the
+    low-Re coupled coordinates claim another gap and the table read is told the real one."""
+    from swimgeom.hydrodynamics import table
+
+    real_read, real_load = fmu_build.read_coordinates, table.load
+    low_coupled = built["coords"][4]
+    gap = real_read(low_coupled)[1]["joint_gap"]
+
+    def read(path):
+        regime, params, coords = real_read(path)
+        return regime, {**params, "joint_gap": 2 * gap} if path == low_coupled else params, coords
+
+    monkeypatch.setattr(fmu_build, "read_coordinates", read)
+    monkeypatch.setattr(
+        table, "load", lambda p, r, params: real_load(p, r, {**params, "joint_gap": gap})
+    )
+    with pytest.raises(ValueError, match=r"joint gaps \[.*\]; the FMU has one joint_gap"):
+        fmu_build.build(built["codegen"], built["coords"], built["tables"], tmp_path)
+    assert not list(tmp_path.iterdir())  # nothing written
+
+
 @pytest.mark.parametrize("regime", [2, 3, 4])
 def test_purcell_in_libcosimpy_matches_python(built, regime):
     from libcosimpy.CosimExecution import CosimExecution
