@@ -168,7 +168,7 @@ def starts(order: int, scale: float) -> list[np.ndarray]:
     coeffs = []
     for s in out:
         c = np.zeros((2 * order + 1, 2))
-        c[0] = s.mean[0]
+        c[0] = s.mean
         c[1] = s.cos[0]
         c[2] = s.sin[0]
         coeffs.append(c.ravel())
@@ -439,7 +439,7 @@ def describe(
     samples = stroke.position(np.arange(256) / 256)
     return {
         "coefficients": {
-            "mean": stroke.mean[0].tolist(),
+            "mean": stroke.mean.tolist(),
             "cos": stroke.cos.tolist(),
             "sin": stroke.sin.tolist(),
         },

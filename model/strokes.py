@@ -70,12 +70,21 @@ class Fourier:
 
     def __post_init__(self):
         for name in ("mean", "cos", "sin"):
-            value = np.atleast_2d(np.asarray(getattr(self, name), dtype=float))
+            value = np.asarray(getattr(self, name), dtype=float)
             if not np.all(np.isfinite(value)):
                 raise ValueError(f"Fourier stroke coefficient {name} contains NaN or inf")
             object.__setattr__(self, name, value)
-        if self.cos.shape != self.sin.shape or self.cos.shape[1] != 2:
-            raise ValueError("Fourier cos and sin coefficients must both have shape (order, 2)")
+        if self.mean.shape != (2,):
+            raise ValueError(
+                f"Fourier stroke mean must be [alpha1, alpha2], got shape {self.mean.shape}"
+            )
+        if self.cos.shape != self.sin.shape or self.cos.shape[1:] != (2,):
+            raise ValueError(
+                "Fourier cos and sin coefficients must both have shape (order, 2), got "
+                f"{self.cos.shape} and {self.sin.shape}"
+            )
+        if len(self.cos) == 0:
+            raise ValueError("a Fourier stroke needs at least one harmonic (order ≥ 1)")
 
     def _phases(self, t):
         k = np.arange(1, len(self.cos) + 1)
@@ -83,16 +92,14 @@ class Fourier:
 
     def position(self, t) -> np.ndarray:
         ph, _ = self._phases(t)
-        return self.mean[0] + np.cos(ph) @ self.cos + np.sin(ph) @ self.sin
+        return self.mean + np.cos(ph) @ self.cos + np.sin(ph) @ self.sin
 
     def velocity(self, t) -> np.ndarray:
         ph, w = self._phases(t)
         return (-np.sin(ph) * w) @ self.cos + (np.cos(ph) * w) @ self.sin
 
 
-def ellipse(
-    center=(0.0, 0.0), semi_axes=(1.0, 0.5), tilt: float = 0.0, clockwise: bool = True
-) -> Fourier:
+def ellipse(center, semi_axes, tilt: float = 0.0, clockwise: bool = True) -> Fourier:
     """Ellipse with given semi-axes, major axis at angle ``tilt`` from the α1 axis."""
     a, b = semi_axes
     u = np.array([np.cos(tilt), np.sin(tilt)])
@@ -101,7 +108,7 @@ def ellipse(
     return Fourier(np.asarray(center, dtype=float), [a * u], [sign * b * v])
 
 
-def circle(center=(0.0, 0.0), radius: float = 1.0, clockwise: bool = True) -> Fourier:
+def circle(center, radius: float, clockwise: bool = True) -> Fourier:
     return ellipse(center, (radius, radius), 0.0, clockwise)
 
 
@@ -153,13 +160,7 @@ def from_record(record) -> Polygon | Fourier:
             raise ValueError(
                 f"fourier stroke needs lists mean, cos and sin (order at most {MAX_ORDER})"
             )
-        mean = _numbers(parts["mean"], "fourier mean")
-        if mean.shape != (2,):
-            raise ValueError(f"fourier mean must be [alpha1, alpha2], got shape {mean.shape}")
-        cos, sin = (_numbers(parts[k], f"fourier {k}") for k in ("cos", "sin"))
-        if cos.ndim != 2 or len(cos) == 0:
-            raise ValueError("fourier cos and sin must be non-empty lists of [alpha1, alpha2]")
-        return Fourier(mean, cos, sin)
+        return Fourier(*(_numbers(parts[k], f"fourier {k}") for k in ("mean", "cos", "sin")))
     raise ValueError(f"stroke kind must be 'polygon' or 'fourier', got {kind!r}")
 
 

@@ -160,7 +160,7 @@ def test_integrate_stroke_matches_the_model(tmp_path, capsys):
         if record is None:
             record = {
                 "kind": "fourier",
-                "mean": stroke.mean[0].tolist(),
+                "mean": stroke.mean.tolist(),
                 "cos": stroke.cos.tolist(),
                 "sin": stroke.sin.tolist(),
             }

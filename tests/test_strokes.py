@@ -53,6 +53,12 @@ def test_sampled_closes_its_loop_once_and_interpolates():
         (lambda: strokes.Fourier([0, 0], [[np.inf, 0]], [[0, 0]]), "coefficient cos contains"),
         (lambda: strokes.Fourier([0, 0], [[1, 0]], [[0, 0], [0, 1]]), "must both have shape"),
         (lambda: strokes.Fourier([0, 0], [[1, 0, 2]], [[0, 0, 1]]), "must both have shape"),
+        (lambda: strokes.Fourier([0, 0], [[1]], [[0]]), r"got \(1, 1\) and \(1, 1\)"),
+        (lambda: strokes.Fourier([0, 0], np.ones((1, 2, 2)), np.ones((1, 2, 2))), "shape"),
+        (lambda: strokes.Fourier([0, 0], np.ones((0, 2)), np.ones((0, 2))), "order ≥ 1"),
+        # a column of two means once broadcast silently to the wrong stroke
+        (lambda: strokes.Fourier([[1], [2]], [[1, 0]], [[0, 1]]), r"got shape \(2, 1\)"),
+        (lambda: strokes.Fourier([1], [[1, 0]], [[0, 1]]), r"mean must be \[alpha1, alpha2\]"),
     ],
 )
 def test_bad_strokes_are_refused(make, message):
@@ -65,6 +71,8 @@ def test_bad_strokes_are_refused(make, message):
     [
         ([1, 2], "stroke must be an object with a 'kind'"),
         ({"kind": "spline"}, "stroke kind must be 'polygon' or 'fourier', got 'spline'"),
+        ({"kind": "circle"}, "stroke kind must be 'polygon' or 'fourier', got 'circle'"),
+        ({"vertices": [[0, 0], [1, 0], [0, 1]]}, "stroke kind must be .*, got None"),
         ({"kind": "polygon", "vertices": "0,0"}, "a list of at most 10000 vertices"),
         ({"kind": "polygon", "vertices": [[0, 0]] * 10_001}, "a list of at most 10000 vertices"),
         ({"kind": "polygon", "vertices": [[0, 0], [1, "1"], [0, 1]]}, "numbers only"),
@@ -77,10 +85,10 @@ def test_bad_strokes_are_refused(make, message):
         ),
         (
             {"kind": "fourier", "mean": [0, 0, 0], "cos": [[1, 0]], "sin": [[0, 1]]},
-            r"fourier mean must be \[alpha1, alpha2\], got shape \(3,\)",
+            r"Fourier stroke mean must be \[alpha1, alpha2\], got shape \(3,\)",
         ),
-        ({"kind": "fourier", "mean": [0, 0], "cos": [], "sin": []}, "must be non-empty lists"),
-        ({"kind": "fourier", "mean": [0, 0], "cos": [1, 0], "sin": [0, 1]}, "non-empty lists"),
+        ({"kind": "fourier", "mean": [0, 0], "cos": [], "sin": []}, "must both have shape"),
+        ({"kind": "fourier", "mean": [0, 0], "cos": [1, 0], "sin": [0, 1]}, "got \\(2,\\)"),
     ],
 )
 def test_bad_stroke_records_are_refused_by_name(record, message):
@@ -95,3 +103,27 @@ def test_good_records_give_their_strokes():
     f = strokes.from_record({"kind": "fourier", "mean": [0.1, 0.2], "cos": order, "sin": order})
     assert f.cos.shape == (64, 2)
     np.testing.assert_allclose(f.position(0.0), [0.1 + 32, 0.2])
+
+
+def test_sampled_stroke_of_an_odd_number_of_points():
+    """Five points of a regular pentagon: the spline passes through each at t = k/5."""
+    t = np.arange(5) / 5
+    points = np.c_[np.cos(2 * np.pi * t), np.sin(2 * np.pi * t)]
+    np.testing.assert_allclose(strokes.Sampled(points).position(t), points, atol=1e-15)
+
+
+def test_ellipse_tilt_defaults_to_the_alpha1_axis():
+    plain = strokes.ellipse((0, 0), (0.8, 0.3))
+    np.testing.assert_allclose(plain.position([0, 0.25]), [[0.8, 0], [0, -0.3]], atol=1e-15)
+
+
+def test_strokes_are_read_only():
+    import dataclasses
+
+    for stroke in (
+        strokes.purcell_square(1.0),
+        strokes.circle((0, 0), 1.0),
+        strokes.Sampled([[0, 0], [1, 0], [0, 1]]),
+    ):
+        with pytest.raises(dataclasses.FrozenInstanceError):
+            stroke.breaks = np.array([0.0, 0.5, 1.0])
