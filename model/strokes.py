@@ -13,7 +13,7 @@ from scipy.interpolate import CubicSpline
 
 def _check_points(points, what: str) -> np.ndarray:
     p = np.asarray(points, dtype=float)
-    if p.ndim != 2 or p.shape[1] != 2 or len(p) < 3:
+    if p.shape[1:] != (2,) or len(p) < 3:
         raise ValueError(
             f"{what} needs an (N ≥ 3, 2) array of [alpha1, alpha2], got shape {p.shape}"
         )
@@ -38,7 +38,7 @@ class Polygon:
     def _edge(self, t):
         t = np.asarray(t, dtype=float)
         n = len(self.vertices)
-        k = np.clip(np.floor(t * n).astype(int), 0, n - 1)
+        k = np.minimum(np.floor(t * n).astype(int), n - 1)  # t = 1 ends the last edge
         return k, t * n - k
 
     def position(self, t) -> np.ndarray:

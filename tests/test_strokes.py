@@ -1,6 +1,9 @@
 """Stroke classes of model/strokes.py: positions and velocities against closed forms, and every
 refusal of a bad stroke or stroke record, by name."""
 
+import dataclasses
+import json
+
 import numpy as np
 import pytest
 
@@ -49,6 +52,9 @@ def test_sampled_closes_its_loop_once_and_interpolates():
     [
         (lambda: strokes.Polygon([[0, 0], [1, 1]]), r"Polygon needs an \(N ≥ 3, 2\) array"),
         (lambda: strokes.Polygon(np.zeros((4, 3))), r"got shape \(4, 3\)"),
+        (lambda: strokes.Polygon(np.zeros((4, 1))), r"got shape \(4, 1\)"),
+        (lambda: strokes.Polygon(np.zeros(6)), r"got shape \(6,\)"),
+        (lambda: strokes.Sampled(np.zeros((3, 2, 2))), r"got shape \(3, 2, 2\)"),
         (lambda: strokes.Sampled([[0, 0], [1, np.nan], [0, 1]]), "Sampled stroke contains NaN"),
         (lambda: strokes.Fourier([0, 0], [[np.inf, 0]], [[0, 0]]), "coefficient cos contains"),
         (lambda: strokes.Fourier([0, 0], [[1, 0]], [[0, 0], [0, 1]]), "must both have shape"),
@@ -97,10 +103,18 @@ def test_bad_stroke_records_are_refused_by_name(record, message):
 
 
 def test_good_records_give_their_strokes():
-    square = strokes.from_record({"kind": "polygon", "vertices": [[1, 1], [1, -1], [-1, -1]]})
+    """Records as a file holds them: the kinds are parsed strings, never the interned
+    literals an identity test would match, and the largest sizes allowed."""
+    text = '{"kind": "polygon", "vertices": [[1, 1], [1, -1], [-1, -1]]}'
+    square = strokes.from_record(json.loads(text))
     np.testing.assert_array_equal(square.vertices, [[1, 1], [1, -1], [-1, -1]])
-    order = [[0.5, 0.0]] * 64  # the largest order a record may have
-    f = strokes.from_record({"kind": "fourier", "mean": [0.1, 0.2], "cos": order, "sin": order})
+    ring = np.exp(2j * np.pi * np.arange(strokes.MAX_VERTICES) / strokes.MAX_VERTICES)
+    vertices = np.c_[ring.real, ring.imag].tolist()
+    big = strokes.from_record(json.loads(json.dumps({"kind": "polygon", "vertices": vertices})))
+    assert len(big.vertices) == strokes.MAX_VERTICES
+    order = [[0.5, 0.0]] * strokes.MAX_ORDER
+    record = {"kind": "fourier", "mean": [0.1, 0.2], "cos": order, "sin": order}
+    f = strokes.from_record(json.loads(json.dumps(record)))
     assert f.cos.shape == (64, 2)
     np.testing.assert_allclose(f.position(0.0), [0.1 + 32, 0.2])
 
@@ -112,14 +126,23 @@ def test_sampled_stroke_of_an_odd_number_of_points():
     np.testing.assert_allclose(strokes.Sampled(points).position(t), points, atol=1e-15)
 
 
-def test_ellipse_tilt_defaults_to_the_alpha1_axis():
+def test_ellipse_and_circle_default_to_clockwise_and_no_tilt():
     plain = strokes.ellipse((0, 0), (0.8, 0.3))
     np.testing.assert_allclose(plain.position([0, 0.25]), [[0.8, 0], [0, -0.3]], atol=1e-15)
+    np.testing.assert_allclose(strokes.circle((0, 0), 1.0).position(0.25), [0, -1], atol=1e-15)
+
+
+def test_square_ends_where_it_starts():
+    """t = 1 is the end of the last edge (four vertices; the three-vertex test above cannot
+    tell the last edge's index n − 1 from n ^ 1)."""
+    square = strokes.purcell_square(0.5)
+    np.testing.assert_allclose(
+        square.position([0.0, 0.875, 1.0]), [[0.5, 0.5], [0, 0.5], [0.5, 0.5]]
+    )
+    np.testing.assert_allclose(square.velocity(1.0), [4, 0])
 
 
 def test_strokes_are_read_only():
-    import dataclasses
-
     for stroke in (
         strokes.purcell_square(1.0),
         strokes.circle((0, 0), 1.0),
