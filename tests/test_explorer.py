@@ -46,12 +46,15 @@ require(script);
 const P = globalThis.swimgeomPhysics[regime];
 const q = JSON.parse(qs), shapes = JSON.parse(ss);
 const p = P.symbolValues(q), c = P.prepare(p);
-const rows = shapes.map(([a1, a2]) => {
+const rows = shapes.map((pair) => {
+  const [a1, a2] = pair.map((v) => (v === null ? NaN : v));  // JSON has no NaN, inf
+  const trig = [Math.sin(a1), Math.cos(a1), Math.sin(a2), Math.cos(a2)];
   const A = new Float64Array(6), dA = new Float64Array(12), M = new Float64Array(4),
-    dM = new Float64Array(8);
-  const ok = P.geometryTrig(c, Math.sin(a1), Math.cos(a1), Math.sin(a2), Math.cos(a2),
-    A, dA, M, dM);
-  return {ok, A: [...A], dA: [...dA], M: [...M], dM: [...dM], poses: P.linkPoses(a1, a2, p)};
+    dM = new Float64Array(8), connection = new Float64Array(6);
+  const ok = P.geometryTrig(c, ...trig, A, dA, M, dM);
+  const connectionOk = P.connectionTrig(c, ...trig, connection);
+  return {ok, connectionOk, A: [...A], connection: [...connection], dA: [...dA], M: [...M],
+    dM: [...dM], poses: P.linkPoses(a1, a2, p)};
 });
 console.log(JSON.stringify({symbols: p, rows}));
 """
@@ -72,7 +75,8 @@ def physics(tmp_path_factory):
 
 def _node(script: Path, regime: str, q: dict, shapes: np.ndarray) -> dict:
     node = require("node")
-    argv = [node, "-e", NODE_CHECK, str(script), regime, json.dumps(q), json.dumps(shapes.tolist())]
+    pairs = [[v if np.isfinite(v) else None for v in row] for row in shapes.tolist()]
+    argv = [node, "-e", NODE_CHECK, str(script), regime, json.dumps(q), json.dumps(pairs)]
     return json.loads(subprocess.run(argv, capture_output=True, text=True, check=True).stdout)
 
 
@@ -80,19 +84,19 @@ def _node(script: Path, regime: str, q: dict, shapes: np.ndarray) -> dict:
 @pytest.mark.parametrize("regime", ["low_re", "high_re"])
 @pytest.mark.parametrize("custom", [False, True])
 def test_generated_javascript_matches_the_python_model(physics, regime, custom):
-    """A, dA (both angles), M, dM and the link poses at random shapes, and the symbol values
-    from the user parameters, against the Python model (numpy code from the same derivation)
-    and :func:`symbol_values`: to rounding."""
+    """A (from both evaluators), dA (both angles), M, dM and the link poses at random shapes,
+    and the symbol values from the user parameters, against the Python model (numpy code from
+    the same derivation) and :func:`symbol_values`: to rounding."""
     q = VARIANTS[regime] if custom else page_parameters(regime, {})
     shapes = np.random.default_rng(3).uniform(-2.8, 2.8, (12, 2))
     out = _node(physics[0 if regime == "low_re" else 1], regime, q, shapes)
     expected = symbol_values(regime, resolve(regime, **q))
     assert out["symbols"] == pytest.approx(expected, rel=1e-15)
     g = connection(regime, q).geometry(shapes[:, 0], shapes[:, 1])
-    assert all(row["ok"] for row in out["rows"])
-    for key in ("A", "dA", "M", "dM"):
-        js = np.array([row[key] for row in out["rows"]])
-        py = getattr(g, key).reshape(len(shapes), -1)
+    assert all(row["ok"] and row["connectionOk"] for row in out["rows"])
+    for key, name in (("A", "A"), ("connection", "A"), ("dA", "dA"), ("M", "M"), ("dM", "dM")):
+        js = np.array([row[key] for row in out["rows"]])  # connection: from connectionTrig
+        py = getattr(g, name).reshape(len(shapes), -1)
         assert np.max(np.abs(js - py)) <= 1e-13 * np.max(np.abs(py)), key
     poses = np.array([row["poses"] for row in out["rows"]]).reshape(-1, 3, 3)
     d = derive(regime)
@@ -102,6 +106,16 @@ def test_generated_javascript_matches_the_python_model(physics, regime, custom):
         at = {**values, a1: shape[0], a2: shape[1]}
         exact = np.array([[float(e.evalf(subs=at)) for e in m] for m in d.link_poses])
         assert np.allclose(pose, exact, rtol=0, atol=1e-14)
+
+
+@pytest.mark.slow
+def test_javascript_refuses_a_shape_that_is_not_finite(physics):
+    """Both evaluators return false, never numbers, for a NaN or infinite joint angle."""
+    q = page_parameters("low_re", {})
+    out = _node(physics[0], "low_re", q, np.array([[np.nan, 0.3], [0.2, np.inf], [0.2, 0.3]]))
+    assert [(r["ok"], r["connectionOk"]) for r in out["rows"]] == [(False, False)] * 2 + [
+        (True,) * 2
+    ]
 
 
 @pytest.mark.slow
