@@ -83,7 +83,7 @@ class Fourier:
                 "Fourier cos and sin coefficients must both have shape (order, 2), got "
                 f"{self.cos.shape} and {self.sin.shape}"
             )
-        if len(self.cos) == 0:
+        if len(self.cos) < 1:
             raise ValueError("a Fourier stroke needs at least one harmonic (order ≥ 1)")
 
     def _phases(self, t):

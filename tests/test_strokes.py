@@ -58,6 +58,7 @@ def test_sampled_closes_its_loop_once_and_interpolates():
         (lambda: strokes.Sampled([[0, 0], [1, np.nan], [0, 1]]), "Sampled stroke contains NaN"),
         (lambda: strokes.Fourier([0, 0], [[np.inf, 0]], [[0, 0]]), "coefficient cos contains"),
         (lambda: strokes.Fourier([0, 0], [[1, 0]], [[0, 0], [0, 1]]), "must both have shape"),
+        (lambda: strokes.Fourier([0, 0], [[1, 0], [0, 1]], [[0, 0]]), r"\(2, 2\) and \(1, 2\)"),
         (lambda: strokes.Fourier([0, 0], [[1, 0, 2]], [[0, 0, 1]]), "must both have shape"),
         (lambda: strokes.Fourier([0, 0], [[1]], [[0]]), r"got \(1, 1\) and \(1, 1\)"),
         (lambda: strokes.Fourier([0, 0], np.ones((1, 2, 2)), np.ones((1, 2, 2))), "shape"),
