@@ -280,8 +280,11 @@ def test_command_line_steps_on_a_table(tmp_path, capsys):
     wide = ["--half-width", "3.0", "--out", str(coords)]
     assert main(["optimize", "high_re", *gap, "--table", str(table), "--points", "9", *wide]) == 2
     assert "exceeds the connection table's domain" in capsys.readouterr().err
-    assert main(["optimize", "high_re", "--table", str(table), "--out", str(coords)]) == 2
-    assert "--table applies to hydrodynamics=coupled" in capsys.readouterr().err
+    # the closed form named on the command line (a parsed string, not the default's literal)
+    paper = ["--param", "hydrodynamics=paper", "--table", str(table), "--out", str(coords)]
+    for given in ([], paper[:2]):
+        assert main(["optimize", "high_re", *given, *paper[2:]]) == 2
+        assert "--table applies to hydrodynamics=coupled" in capsys.readouterr().err
     run = ["--table", str(table), "--coordinates", str(coords)]
     assert (
         main(
