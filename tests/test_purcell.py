@@ -86,6 +86,55 @@ def test_exact_roots(swimmers, regime):
         assert abs(s[key] - refined[key]) <= accuracy + refined[key + "_accuracy"], key
 
 
+def _a_sin_a(a, tol):
+    """f(a, tol) → (value, slope) of the curve a sin a, exact whatever the tolerance."""
+    return a * np.sin(a), np.sin(a) + a * np.cos(a)
+
+
+def test_refine_brackets_the_sampled_peak_and_the_first_fall_after_it():
+    """a sin a on [0, 10]: a local bump falls through zero at π before the highest peak (near
+    7.98, where tan a = −a), which falls through zero at 3π. The peak is bracketed by the
+    samples either side of the highest one, the zero by the first fall after the peak."""
+    amplitudes = np.arange(0, 10 + 1e-9, 0.25)
+    sampled = [_a_sin_a(a, 0)[0] for a in amplitudes]
+    peak, zero = purcell.refine(amplitudes, sampled, _a_sin_a)
+    assert 7.75 < peak.amplitude < 8.25
+    assert abs(_a_sin_a(peak.amplitude, 0)[1]) < 1e-11  # the slope vanishes there
+    assert peak.value == _a_sin_a(peak.amplitude, 0)[0]
+    assert zero.amplitude == pytest.approx(3 * np.pi, abs=zero.accuracy)
+    assert zero.value == _a_sin_a(zero.amplitude, 0)[0]
+    for root in (peak, zero):  # an exact curve: the bracket tolerance and tol over the slope
+        assert 2 * purcell._XTOL < root.accuracy < 1e-10
+
+
+def test_root_accuracy_covers_an_error_that_scales_with_the_tolerance():
+    """A curve computed with an error of 40 tol (the root moves with the tolerance): the
+    stated accuracy bounds the distance to the exact root, 2.1, of a (2.1 − a)."""
+
+    def f(a, tol):
+        return a * (2.1 - a) + 40 * tol, 2.1 - 2 * a
+
+    amplitudes = np.arange(0, 2.5 + 1e-9, 0.25)
+    sampled = [f(a, 0)[0] for a in amplitudes]
+    peak, zero = purcell.refine(amplitudes, sampled, f, tol=1e-9)
+    assert peak.amplitude == pytest.approx(1.05, abs=peak.accuracy)
+    assert abs(zero.amplitude - 2.1) > 1e-8  # the error is visible ...
+    assert abs(zero.amplitude - 2.1) < zero.accuracy < 1e-7  # ... and bounded
+
+
+def test_refine_finds_no_peak_at_an_end_of_the_sampling():
+    """Rising throughout: neither root. Falling from the first sample (a sin a from a = 2):
+    no peak, and the zero at π."""
+
+    def refined(amplitudes):
+        return purcell.refine(amplitudes, [_a_sin_a(a, 0)[0] for a in amplitudes], _a_sin_a)
+
+    assert refined(np.arange(0, 1.5, 0.25)) == (None, None)
+    peak, zero = refined(np.arange(2, 3.5, 0.25))
+    assert peak is None
+    assert zero.amplitude == pytest.approx(np.pi, abs=zero.accuracy)
+
+
 def test_no_bracket_gives_none(swimmers):
     numeric, coords = swimmers["low_re"]
     amplitudes = np.array([0.0, 0.5, 1.0])  # rising throughout: no peak, no reversal
