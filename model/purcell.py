@@ -33,7 +33,8 @@ ROUNDOFF = 64 * np.finfo(float).eps
 
 def _edge_pass(numeric, a: float, n: int, start: np.ndarray):
     """Integrate all four edges with n Chebyshev nodes each; returns the state
-    (x, y, θ, ∂x/∂a, ∂y/∂a, ∂θ/∂a) at t = 1 from ``start`` (world frame, lengths raw)."""
+    (x, θ, ∂x/∂a, ∂θ/∂a) at t = 1 from ``start`` (world frame, lengths raw; y and ∂y/∂a are
+    not needed: x̂ is rotated by θ alone)."""
     state = start.copy()
     k = np.arange(n)
     s = -np.cos(np.pi * k / (n - 1))  # Chebyshev–Lobatto nodes on [−1, 1]
@@ -53,20 +54,17 @@ def _edge_pass(numeric, a: float, n: int, start: np.ndarray):
             coef = chebyshev.chebfit(s, f, n - 1)
             return chebyshev.chebval(s, chebyshev.chebint(coef, lbnd=-1)) / 8.0
 
-        theta = state[2] + cumulative(xi[:, 2])
-        dtheta = state[5] + cumulative(dxi[:, 2])
+        theta = state[1] + cumulative(xi[:, 2])
+        dtheta = state[3] + cumulative(dxi[:, 2])
         c, sn = np.cos(theta), np.sin(theta)
         vx = c * xi[:, 0] - sn * xi[:, 1]
         vy = sn * xi[:, 0] + c * xi[:, 1]
         dvx = -dtheta * vy + c * dxi[:, 0] - sn * dxi[:, 1]
-        dvy = dtheta * vx + sn * dxi[:, 0] + c * dxi[:, 1]
         state = np.array(
             [
                 state[0] + cumulative(vx)[-1],
-                state[1] + cumulative(vy)[-1],
                 theta[-1],
-                state[3] + cumulative(dvx)[-1],
-                state[4] + cumulative(dvy)[-1],
+                state[2] + cumulative(dvx)[-1],
                 dtheta[-1],
             ]
         )
@@ -78,8 +76,8 @@ def displacement(numeric, a: float, length: float, tol: float = 1e-13) -> tuple[
     converged to ``tol`` or to roundoff (RuntimeError if 4096 nodes per edge do not get there)."""
     n, previous = 16, None
     while n <= 4096:
-        state = _edge_pass(numeric, float(a), n, np.zeros(6))
-        here = np.array([state[0], state[3]]) / length
+        state = _edge_pass(numeric, float(a), n, np.zeros(4))
+        here = np.array([state[0], state[2]]) / length
         if _converged(here, previous, tol):
             return float(here[0]), float(here[1])
         previous, n = here, 2 * n
@@ -105,14 +103,9 @@ def bvi(coords, numeric, a: float, length: float, tol: float = 1e-13) -> tuple[f
     m, previous = 4, None
     while m <= 64:
         s, w = _panels(a, knots, m)
-        ones = np.ones_like(s)
+        edge = np.full_like(s, a)
         # clockwise: (a, s↓), (s↓, −a), (−a, s↑), (s↑, a), as (α1, α2, dα1/ds, dα2/ds)
-        sides = [
-            (a * ones, s, 0, -1),
-            (s, -a * ones, -1, 0),
-            (-a * ones, s, 0, 1),
-            (s, a * ones, 1, 0),
-        ]
+        sides = [(edge, s, 0, -1), (s, -edge, -1, 0), (-edge, s, 0, 1), (s, edge, 1, 0)]
         hf = coords.height_functions(  # all four sides in one evaluation
             numeric, np.concatenate([x[0] for x in sides]), np.concatenate([x[1] for x in sides])
         )

@@ -108,18 +108,20 @@ def test_refine_brackets_the_sampled_peak_and_the_first_fall_after_it():
 
 
 def test_root_accuracy_covers_an_error_that_scales_with_the_tolerance():
-    """A curve computed with an error of 40 tol (the root moves with the tolerance): the
-    stated accuracy bounds the distance to the exact root, 2.1, of a (2.1 − a)."""
+    """A shallow curve computed with an error of 40 tol (the root moves with the tolerance):
+    the stated accuracy bounds the distance to the exact root, 2.1, of a (2.1 − a) / 10, and
+    is within 5 % of it (the slope in tol / slope is the bracket's secant)."""
 
     def f(a, tol):
-        return a * (2.1 - a) + 40 * tol, 2.1 - 2 * a
+        return a * (2.1 - a) / 10 + 40 * tol, (2.1 - 2 * a) / 10
 
     amplitudes = np.arange(0, 2.5 + 1e-9, 0.25)
     sampled = [f(a, 0)[0] for a in amplitudes]
     peak, zero = purcell.refine(amplitudes, sampled, f, tol=1e-9)
     assert peak.amplitude == pytest.approx(1.05, abs=peak.accuracy)
-    assert abs(zero.amplitude - 2.1) > 1e-8  # the error is visible ...
-    assert abs(zero.amplitude - 2.1) < zero.accuracy < 1e-7  # ... and bounded
+    error = abs(zero.amplitude - 2.1)
+    assert error > 1e-7  # the error is visible, bounded, and the bound is tight
+    assert error < zero.accuracy < 1.05 * error
 
 
 def test_refine_finds_no_peak_at_an_end_of_the_sampling():
@@ -162,7 +164,7 @@ def test_refinement_that_never_agrees_is_reported_not_returned(monkeypatch):
     """Results that change at every refinement (noise) end in a RuntimeError naming the
     amplitude and the tolerance, never in a returned number."""
     rng = np.random.default_rng(0)
-    monkeypatch.setattr(purcell, "_edge_pass", lambda *args: rng.normal(size=6))
+    monkeypatch.setattr(purcell, "_edge_pass", lambda *args: rng.normal(size=4))
     with pytest.raises(RuntimeError, match="Purcell displacement at a = 0.7 did not converge"):
         purcell.displacement(None, 0.7, 1.0)
 
