@@ -351,11 +351,9 @@ def _check_hydrodynamics(params: dict[str, Any]) -> None:
 
 def canonical(regime: str, **values: Any) -> dict[str, Any]:
     """Resolved parameters with numbers as floats: equal dicts mean the same model."""
+    resolved = resolve(regime, **values)  # refuses an unknown regime by name
     table = PARAMETERS[regime]
-    return {
-        k: (v if table[k].choices or v is None else float(v))
-        for k, v in resolve(regime, **values).items()
-    }
+    return {k: (v if table[k].choices or v is None else float(v)) for k, v in resolved.items()}
 
 
 def structure(regime: str, params: dict[str, Any]) -> dict[str, str]:

@@ -36,6 +36,9 @@ SWEEP_COLUMNS = (
 
 def save_npz(path: Path, **arrays) -> None:
     """Write atomically (:func:`swimgeom.files.write.write_atomic`), never with pickles."""
+    for name, value in arrays.items():
+        if np.asarray(value).dtype.hasobject:
+            raise ValueError(f"{name!r} holds Python objects, which would be pickled")
     buffer = io.BytesIO()
     np.savez_compressed(buffer, **arrays)
     write_atomic(path, buffer.getvalue())
