@@ -70,9 +70,9 @@ def read_coordinates(path: Path) -> tuple[str, dict, OptimizedCoordinates]:
         params = canonical(regime, **json.loads(str(f["parameters"])))
         axis = f["alpha"]
         grid = Grid(len(axis), float(axis[-1]))
-        n = (len(axis), len(axis))
-        if any(f[k].shape != n for k in ("beta_x", "beta_y", "beta_theta")):
-            raise ValueError(f"β arrays are not {n[0]}×{n[1]}")
+        m = len(axis)
+        if any(f[k].shape != (m, m) for k in ("beta_x", "beta_y", "beta_theta")):
+            raise ValueError(f"β arrays are not {m}×{m}")
     except (ValueError, TypeError) as exc:
         raise ValueError(f"{path} is not a valid optimized-coordinates file: {exc}") from None
     return regime, params, OptimizedCoordinates(grid, f["beta_x"], f["beta_y"], f["beta_theta"])
@@ -83,7 +83,7 @@ def load_coordinates(path: Path, regime: str, params: dict) -> OptimizedCoordina
     stored_regime, stored, coords = read_coordinates(path)
     if stored_regime != regime or stored != canonical(regime, **params):
         raise ValueError(
-            f"{path} was made for {stored_regime} with {json.dumps(stored, sort_keys=True)}, not "
-            f"{regime} with {json.dumps(params, sort_keys=True)}: rerun the optimize step"
+            f"{path} was made for {stored_regime} with {json.dumps(stored)}, not {regime} with "
+            f"{json.dumps(params)}: rerun the optimize step"
         )
     return coords

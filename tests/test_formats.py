@@ -62,6 +62,13 @@ def test_npz_reader_names_an_unreadable_file(tmp_path, content, message):
         formats.read_npz(path, ("a",), "a test file")
 
 
+def test_npz_reader_never_unpickles(tmp_path):
+    path = tmp_path / "x.npz"
+    np.savez(path, a=np.array([{"x": 1}], dtype=object))  # numpy's own writer pickles it
+    with pytest.raises(ValueError, match="x.npz is not a test file"):
+        formats.read_npz(path, ("a",), "a test file")
+
+
 def test_npz_reader_names_the_missing_keys_and_a_truncated_archive(tmp_path):
     path = tmp_path / "x.npz"
     formats.save_npz(path, a=np.zeros(3), b=np.ones(3))
@@ -98,6 +105,7 @@ def test_coordinates_of_another_swimmer_are_refused(tmp_path, regime, params):
     "kwargs, message",
     [
         ({"shape": (N, N + 1)}, "β arrays are not 5×5"),
+        ({"shape": (N - 1, N)}, "β arrays are not 5×5"),
         ({"parameters": "{not json"}, "is not a valid optimized-coordinates file: Expecting"),
         ({"parameters": '{"speed": 1}'}, "is not a valid optimized-coordinates file: .*speed"),
         # an unknown regime once escaped as a bare KeyError
