@@ -158,6 +158,9 @@ def test_a_tolerance_below_roundoff_is_met_at_roundoff():
     np.testing.assert_allclose(tight, loose, rtol=0, atol=1e-13)
     assert purcell._converged(np.array([1.0]), np.array([1.0 + 1e-14]), 1e-300)
     assert not purcell._converged(np.array([1.0]), np.array([1.0 + 1e-13]), 1e-300)
+    # the floor is relative: ROUNDOFF (1 + |value|), 1.6e-13 at 10
+    assert purcell._converged(np.array([10.0]), np.array([10.0 + 1e-13]), 1e-300)
+    assert not purcell._converged(np.array([10.0]), np.array([10.0 + 2e-13]), 1e-300)
 
 
 def test_refinement_that_never_agrees_is_reported_not_returned(monkeypatch):
