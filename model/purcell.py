@@ -34,7 +34,7 @@ ROUNDOFF = 64 * np.finfo(float).eps
 def _edge_pass(numeric, a: float, n: int, start: np.ndarray):
     """Integrate all four edges with n Chebyshev nodes each; returns the state
     (x, θ, ∂x/∂a, ∂θ/∂a) at t = 1 from ``start`` (world frame, lengths raw; y and ∂y/∂a are
-    not needed: x̂ is rotated by θ alone)."""
+    not integrated: the integrands of x and ∂x/∂a involve θ and ∂θ/∂a, never y)."""
     state = start.copy()
     k = np.arange(n)
     s = -np.cos(np.pi * k / (n - 1))  # Chebyshev–Lobatto nodes on [−1, 1]
