@@ -91,13 +91,16 @@ def _a_sin_a(a, tol):
     return a * np.sin(a), np.sin(a) + a * np.cos(a)
 
 
+def _refine_sampled(f, amplitudes, tol=1e-13):
+    """:func:`purcell.refine` of the curve f sampled (exactly, tol 0) at ``amplitudes``."""
+    return purcell.refine(amplitudes, [f(a, 0)[0] for a in amplitudes], f, tol)
+
+
 def test_refine_brackets_the_sampled_peak_and_the_first_fall_after_it():
     """a sin a on [0, 10]: a local bump falls through zero at π before the highest peak (near
     7.98, where tan a = −a), which falls through zero at 3π. The peak is bracketed by the
     samples either side of the highest one, the zero by the first fall after the peak."""
-    amplitudes = np.arange(0, 10 + 1e-9, 0.25)
-    sampled = [_a_sin_a(a, 0)[0] for a in amplitudes]
-    peak, zero = purcell.refine(amplitudes, sampled, _a_sin_a)
+    peak, zero = _refine_sampled(_a_sin_a, np.arange(0, 10 + 1e-9, 0.25))
     assert 7.75 < peak.amplitude < 8.25
     assert abs(_a_sin_a(peak.amplitude, 0)[1]) < 1e-11  # the slope vanishes there
     assert peak.value == _a_sin_a(peak.amplitude, 0)[0]
@@ -115,9 +118,7 @@ def test_root_accuracy_covers_an_error_that_scales_with_the_tolerance():
     def f(a, tol):
         return a * (2.1 - a) / 10 + 40 * tol, (2.1 - 2 * a) / 10
 
-    amplitudes = np.arange(0, 2.5 + 1e-9, 0.25)
-    sampled = [f(a, 0)[0] for a in amplitudes]
-    peak, zero = purcell.refine(amplitudes, sampled, f, tol=1e-9)
+    peak, zero = _refine_sampled(f, np.arange(0, 2.5 + 1e-9, 0.25), tol=1e-9)
     assert peak.amplitude == pytest.approx(1.05, abs=peak.accuracy)
     error = abs(zero.amplitude - 2.1)
     assert error > 1e-7  # the error is visible, bounded, and the bound is tight
@@ -127,12 +128,8 @@ def test_root_accuracy_covers_an_error_that_scales_with_the_tolerance():
 def test_refine_finds_no_peak_at_an_end_of_the_sampling():
     """Rising throughout: neither root. Falling from the first sample (a sin a from a = 2):
     no peak, and the zero at π."""
-
-    def refined(amplitudes):
-        return purcell.refine(amplitudes, [_a_sin_a(a, 0)[0] for a in amplitudes], _a_sin_a)
-
-    assert refined(np.arange(0, 1.5, 0.25)) == (None, None)
-    peak, zero = refined(np.arange(2, 3.5, 0.25))
+    assert _refine_sampled(_a_sin_a, np.arange(0, 1.5, 0.25)) == (None, None)
+    peak, zero = _refine_sampled(_a_sin_a, np.arange(2, 3.5, 0.25))
     assert peak is None
     assert zero.amplitude == pytest.approx(np.pi, abs=zero.accuracy)
 
