@@ -18,7 +18,7 @@ from . import estimates, gait, purcell, se2, strokes
 from .connection import connection
 from .coordinates import OptimizedCoordinates, optimize
 from .fields import Grid, original
-from .formats import SWEEP_COLUMNS, save_npz
+from .formats import SWEEP_COLUMNS, save_npz, write_coordinates
 
 
 def swimmer_length(regime: str, params: dict) -> float:
@@ -51,18 +51,7 @@ def run_optimize(
         ),
         "rms_mean_orientation": float(np.sqrt(np.mean(mean_angle**2))),
     }
-    save_npz(
-        out,
-        alpha=grid.axis,
-        beta_x=oc.beta_x,
-        beta_y=oc.beta_y,
-        beta_theta=oc.beta_theta,
-        centre_of_mass=com,
-        mean_orientation=mean_angle,
-        regime=regime,
-        parameters=json.dumps(params, sort_keys=True),
-        check=json.dumps(check, sort_keys=True),
-    )
+    write_coordinates(out, regime, params, oc, com, mean_angle, check)
     progress(f"{regime}: wrote {out}  ({', '.join(f'{k}={v:.3g}' for k, v in check.items())})")
     return oc
 

@@ -62,6 +62,31 @@ def read_npz(path: Path, keys: tuple[str, ...], what: str) -> dict[str, np.ndarr
         raise ValueError(f"{path} is not {what}: {reason}") from None
 
 
+def write_coordinates(
+    path: Path,
+    regime: str,
+    params: dict,
+    coords: OptimizedCoordinates,
+    centre_of_mass: np.ndarray,
+    mean_orientation: np.ndarray,
+    check: dict[str, float],
+) -> None:
+    """Write optimized coordinates for :func:`read_coordinates`, with the centre of mass
+    ([i2, i1, x|y]) and mean link orientation they are compared with, and that comparison."""
+    save_npz(
+        path,
+        alpha=coords.grid.axis,
+        beta_x=coords.beta_x,
+        beta_y=coords.beta_y,
+        beta_theta=coords.beta_theta,
+        centre_of_mass=centre_of_mass,
+        mean_orientation=mean_orientation,
+        regime=regime,
+        parameters=json.dumps(params, sort_keys=True),
+        check=json.dumps(check, sort_keys=True),
+    )
+
+
 def read_coordinates(path: Path) -> tuple[str, dict, OptimizedCoordinates]:
     """Optimized coordinates with the regime and resolved parameters they were made for."""
     f = read_npz(path, COORDINATE_KEYS, "an optimized-coordinates file (swimgeom optimize)")

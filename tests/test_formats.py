@@ -1,4 +1,4 @@
-"""model/formats.py: the results files' writer and readers, and each refusal by name."""
+"""model/formats.py: the results files' writers and readers, and each refusal by name."""
 
 import json
 
@@ -7,6 +7,8 @@ import pytest
 
 from swimgeom.derivation.parameters import canonical
 from swimgeom.model import formats
+from swimgeom.model.coordinates import OptimizedCoordinates
+from swimgeom.model.fields import Grid
 
 N = 5
 
@@ -89,6 +91,23 @@ def test_coordinates_read_back_with_what_they_were_made_for(tmp_path):
         np.testing.assert_array_equal(getattr(coords, k), raw[k])
     again = formats.load_coordinates(path, "high_re", {"aspect_ratio": 8.0})
     np.testing.assert_array_equal(again.beta_theta, coords.beta_theta)
+
+
+def test_coordinates_writer_and_reader_agree(tmp_path):
+    rng = np.random.default_rng(2)
+    made = OptimizedCoordinates(Grid(N, 1.2), *rng.normal(size=(3, N, N)))
+    com, mean = rng.normal(size=(N, N, 2)), rng.normal(size=(N, N))
+    path = tmp_path / "c.npz"
+    formats.write_coordinates(path, "high_re", {"aspect_ratio": 9}, made, com, mean, {"rms": 0.5})
+    regime, params, coords = formats.read_coordinates(path)
+    assert regime == "high_re" and params == canonical("high_re", aspect_ratio=9)
+    assert (coords.grid.points, coords.grid.half_width) == (N, 1.2)
+    for k in ("beta_x", "beta_y", "beta_theta"):
+        np.testing.assert_array_equal(getattr(coords, k), getattr(made, k))
+    raw = np.load(path)
+    np.testing.assert_array_equal(raw["centre_of_mass"], com)
+    np.testing.assert_array_equal(raw["mean_orientation"], mean)
+    assert json.loads(str(raw["check"])) == {"rms": 0.5}
 
 
 @pytest.mark.parametrize(
