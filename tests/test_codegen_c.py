@@ -77,6 +77,47 @@ def test_c_matches_the_numpy_module_at_random_parameters(tmp_path, regime, rando
             np.testing.assert_allclose(np.array(only).reshape(3, 2), want.A, atol=1e-12)
 
 
+def test_trig_entry_points_refuse_any_piece_that_is_not_finite(tmp_path):
+    """A coefficient table with one NaN entry (as an overflowing or corrupted caller's would
+    be): `geometry_trig` returns -1 exactly when one of the 33 pieces it divides is not
+    finite, `connection_trig` exactly when one of the 7 pieces of A is, and else give finite
+    outputs; some entries spoil only the ∂/∂α2 pieces, so every piece's check is exercised."""
+    from swimgeom.derivation.codegen import N_BASE, N_CONNECTION, trig_forms
+
+    d = derive("low_re")
+    so, P, prefix = compiled(tmp_path, d, optimise="-O0")
+    n = trig_forms(d).n_coefficients
+
+    class Coefficients(ctypes.Structure):
+        _fields_ = [("c", ctypes.c_double * n)]
+
+    values = symbol_values("low_re", resolve("low_re"))
+    params, good = P(*[values[s.name] for s in d.free_parameters]), Coefficients()
+    so[f"{prefix}_prepare"](ctypes.byref(params), ctypes.byref(good))
+    trig = [ctypes.c_double(f(a)) for a in (0.7, -0.4) for f in (np.sin, np.cos)]
+    first_spoilt = set()
+    for j in range(n):
+        c = Coefficients()
+        c.c[:] = good.c[:]
+        c.c[j] = np.nan
+        q, base = (ctypes.c_double * (3 * N_BASE))(), (ctypes.c_double * N_CONNECTION)()
+        so[f"{prefix}_pieces_trig"](ctypes.byref(c), *trig, q)
+        so[f"{prefix}_base_trig"](ctypes.byref(c), *trig, base)
+        spoilt = ~np.isfinite(np.array(q))
+        A, dA, M, dM = ((ctypes.c_double * k)() for k in (6, 12, 4, 8))
+        status = so[f"{prefix}_geometry_trig"](ctypes.byref(c), *trig, A, dA, M, dM)
+        assert status == (-1 if spoilt.any() else 0), j
+        if status == 0:
+            assert all(np.isfinite(np.array(x)).all() for x in (A, dA, M, dM)), j
+        else:
+            first_spoilt.add(int(np.argmax(spoilt)))
+        only = (ctypes.c_double * 6)()
+        status = so[f"{prefix}_connection_trig"](ctypes.byref(c), *trig, only)
+        assert status == (0 if np.isfinite(np.array(base)).all() else -1), j
+        assert status == -1 or np.isfinite(np.array(only)).all(), j
+    assert 0 in first_spoilt and max(first_spoilt) >= 2 * N_BASE
+
+
 @pytest.mark.slow  # compiles and runs C for each regime
 @pytest.mark.parametrize(
     "regime,options",

@@ -108,6 +108,39 @@ def test_generated_javascript_matches_the_python_model(physics, regime, custom):
         assert np.allclose(pose, exact, rtol=0, atol=1e-14)
 
 
+NODE_SPOIL = """
+const [script, regime, qs] = process.argv.slice(1);
+require(script);
+const P = globalThis.swimgeomPhysics[regime];
+const good = P.prepare(P.symbolValues(JSON.parse(qs)));
+const trig = [Math.sin(0.7), Math.cos(0.7), Math.sin(-0.4), Math.cos(-0.4)];
+const finite = (...xs) => xs.every((x) => x.every(Number.isFinite));
+const rows = [...good.keys()].map((j) => {
+  const c = good.slice();
+  c[j] = NaN;
+  const A = new Float64Array(6), dA = new Float64Array(12), M = new Float64Array(4),
+    dM = new Float64Array(8), only = new Float64Array(6);
+  return [P.geometryTrig(c, ...trig, A, dA, M, dM), finite(A, dA, M, dM),
+    P.connectionTrig(c, ...trig, only), finite(only)];
+});
+console.log(JSON.stringify(rows));
+"""
+
+
+@pytest.mark.slow
+def test_javascript_refuses_coefficients_that_are_not_finite(physics):
+    """One NaN coefficient at a time (the C's test checks which pieces each one spoils): an
+    evaluator that returns true has finite outputs, and some coefficients are refused."""
+    q = page_parameters("low_re", {})
+    argv = [require("node"), "-e", NODE_SPOIL, str(physics[0]), "low_re", json.dumps(q)]
+    rows = json.loads(subprocess.run(argv, capture_output=True, text=True, check=True).stdout)
+    assert len(rows) > 100
+    for j, (ok, finite, connection_ok, connection_finite) in enumerate(rows):
+        assert finite or not ok, j
+        assert connection_finite or not connection_ok, j
+    assert sum(not r[0] for r in rows) > sum(not r[2] for r in rows) > 0
+
+
 @pytest.mark.slow
 def test_javascript_refuses_a_shape_that_is_not_finite(physics):
     """Both evaluators return false, never numbers, for a NaN or infinite joint angle."""
