@@ -116,7 +116,7 @@ def load(name: str, inputs: dict[str, Any], decode: Callable[[Any], Any]) -> Any
         expect = {"format": FORMAT, "name": name, "key": k, "inputs": inputs}
         wrong = [field for field, value in expect.items() if entry.get(field) != value]
         if wrong:
-            raise ValueError(f"its {', '.join(wrong)} do not match")
+            raise ValueError(f"mismatched {', '.join(wrong)}")
         payload = entry.get("payload")
         if not isinstance(payload, str) or _sha256(payload) != entry.get("sha256"):
             raise ValueError("checksum mismatch")

@@ -121,6 +121,53 @@ def test_bad_entries_are_refused(tmp_path, monkeypatch, capsys, content):
     assert "ignoring invalid derivation cache entry" in capsys.readouterr().err
 
 
+@pytest.mark.parametrize(
+    "field, value, reason",
+    [
+        ("sha256", "0" * 64, "checksum mismatch"),  # below and above the true checksum
+        ("sha256", "f" * 64, "checksum mismatch"),
+        ("sha256", None, "checksum mismatch"),
+        ("payload", None, "checksum mismatch"),
+        ("format", cache.FORMAT + 1, "mismatched format"),
+        ("name", "low_re-other", "mismatched name"),
+        ("key", "0" * 20, "mismatched key"),
+        ("inputs", {**LOW, "drag_model": "other"}, "mismatched inputs"),
+    ],
+)
+def test_a_valid_entry_with_one_field_changed_is_refused(
+    tmp_path, monkeypatch, capsys, field, value, reason
+):
+    """The real entry is read; the same with its checksum, format, name, key or inputs
+    changed is refused by name."""
+    derive("low_re")
+    valid = json.loads(entry(LOW, "low_re-rft").read_text())  # from the session's cache
+    monkeypatch.setenv("SWIMGEOM_CACHE", str(tmp_path))
+    entry(LOW, "low_re-rft").write_text(json.dumps(valid))
+    assert cache.load("low_re-rft", LOW, swimmer._decode) is not None
+    entry(LOW, "low_re-rft").write_text(json.dumps({**valid, field: value}))
+    assert cache.load("low_re-rft", LOW, swimmer._decode) is None
+    assert f"({reason}); recomputing it" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("extra, refused", [(0, False), (1, True)])
+def test_an_entry_larger_than_any_derivation_is_not_read(
+    tmp_path, monkeypatch, capsys, extra, refused
+):
+    """A (sparse) file over the size limit is refused unread; one at the limit is read."""
+    monkeypatch.setenv("SWIMGEOM_CACHE", str(tmp_path))
+    with open(entry(LOW, "low_re-rft"), "wb") as f:
+        f.truncate(cache._MAX_ENTRY + extra)
+    assert cache.load("low_re-rft", LOW, swimmer._decode) is None
+    err = capsys.readouterr().err
+    assert (f"{cache._MAX_ENTRY + 1} bytes, more than an entry can be" in err) == refused, err
+
+
+def test_keys_do_not_depend_on_the_order_of_the_inputs():
+    assert cache.key({"regime": "low_re", "drag_model": "rft"}) == cache.key(LOW)
+    assert cache.key(dict(reversed(LOW.items()))) == cache.key(LOW)
+    assert cache.key(LOW) != cache.key(LOW_NUMPY)
+
+
 def test_cached_parts_of_the_wrong_shape_are_refused():
     """Well-formed expressions in the wrong places: the reader checks every part's shape."""
     d = derive("low_re")
