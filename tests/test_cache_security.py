@@ -9,6 +9,7 @@ import subprocess
 import sys
 import textwrap
 
+import numpy as np
 import pytest
 import sympy as sp
 
@@ -303,6 +304,25 @@ def test_codecheck_accepts_the_generated_form():
         ("N_BASE = 1", "N_BASE = print"),
         ("N_BASE = 1", "import sys"),
         ("    return", "    while True: pass\n    return"),
+        ("    return [", "    t1 = ["),  # a list, but not returned
+        ("numpy.pi]", "open('/etc/passwd')]"),  # in the returned list
+        ("**2", "**65"),  # one over the largest exponent
+        ("**2", "**-65"),
+        ("p['L']", "alpha1['L']"),  # only p may be subscripted, and only by a string
+        ("p['L']", "t0['L']"),
+        ("p['L']", "p[0]"),
+        ('    """doc"""', "    u = 'text'"),  # a string assigned, not a docstring
+        ('    """doc"""', "    1"),
+        ("N_BASE = 1", "N_BASE = 1\n'text'"),  # a string statement after the docstring
+        ("(alpha1, alpha2, p)", "(alpha1, p, alpha2)"),  # argument lists sorting above
+        ("(alpha1, alpha2, p)", "(alpha1, alpha2, a, p)"),  # and below the right one
+        ("(alpha1, alpha2, p)", "(alpha1, alpha2)"),
+        ("(alpha1, alpha2, p)", "(alpha1, alpha2, p, *args)"),
+        ("(alpha1, alpha2, p)", "(alpha1, alpha2, p, **kwargs)"),
+        ("(alpha1, alpha2, p)", "(alpha1, alpha2, p, *, k)"),
+        ("(alpha1, alpha2, p)", "(alpha1, alpha2, p, /)"),
+        ("(alpha1, alpha2, p)", "(alpha1: float, alpha2, p)"),
+        ("(alpha1, alpha2, p):", "(alpha1, alpha2, p) -> list:"),
     ],
 )
 def test_codecheck_refuses_anything_else(edit):
@@ -310,6 +330,34 @@ def test_codecheck_refuses_anything_else(edit):
     assert old in GOOD
     with pytest.raises(codecheck.UnsafeSource):
         codecheck.load(GOOD.replace(old, new, 1), "bad")
+
+
+def test_codecheck_limits_are_inclusive():
+    """The largest exponent and the largest source are accepted; one more is refused."""
+    codecheck.load(GOOD.replace("**2", "**64").replace("**(-1)", "**(-64)"), "exponents")
+    pad = "#" * (codecheck._MAX_SOURCE - len(GOOD) - 1) + "\n"
+    assert len(GOOD + pad) == codecheck._MAX_SOURCE
+    codecheck.load(GOOD + pad, "largest")
+    with pytest.raises(codecheck.UnsafeSource, match="too large"):
+        codecheck.load(GOOD + pad + "\n", "too large")
+
+
+def test_codecheck_loads_are_memoized_and_import_numpy_only():
+    """One namespace per source (read-only, as documented); its only builtin, the import,
+    gives numpy to a plain `import numpy` and refuses anything else at run time too."""
+    ns = codecheck.load(GOOD, "memo")
+    assert codecheck.load(GOOD, "memo") is ns
+    importer = ns["__builtins__"]["__import__"]
+    assert importer("numpy", {}, {}, None, 0) is importer("numpy") is np  # __import__ defaults
+    for args in [
+        ("math",),
+        ("os",),
+        ("zlib",),
+        ("numpy", {}, {}, ("pi",)),
+        ("numpy", {}, {}, None, 1),
+    ]:
+        with pytest.raises(ImportError, match="may import numpy only"):
+            importer(*args)
 
 
 def test_codecheck_survives_deep_nesting():
