@@ -1,5 +1,6 @@
 """The derivation cache holds data only: nothing placed in it runs, hangs or sticks."""
 
+import ast
 import hashlib
 import json
 import os
@@ -323,13 +324,26 @@ def test_codecheck_accepts_the_generated_form():
         ("(alpha1, alpha2, p)", "(alpha1, alpha2, p, /)"),
         ("(alpha1, alpha2, p)", "(alpha1: float, alpha2, p)"),
         ("(alpha1, alpha2, p):", "(alpha1, alpha2, p) -> list:"),
+        ("numpy.cos(alpha1)", "numpy.cos()"),  # one argument exactly
+        ("numpy.cos(alpha1)", "numpy.cos(alpha1, alpha2)"),
+        ("numpy.cos(alpha1)", "alpha1.cos(alpha1)"),  # numpy's functions only
+        ("numpy.cos(alpha1)", "p.cos(alpha1)"),
+        ("numpy.pi", "p.pi"),
+        ("t0 = ", "t0 = t1 = "),
+        ("N_BASE = 1", "N_BASE = STRUCTURE = 1"),
+        ("N_BASE = 1", "OTHER = 1"),
+        ("{'regime': 'low_re'}", "{'regime': print}"),
+        ("{'regime': 'low_re'}", "{'regime': 1}"),
+        ("{'regime': 'low_re'}", "print"),
     ],
 )
 def test_codecheck_refuses_anything_else(edit):
     old, new = edit
     assert old in GOOD
+    bad = GOOD.replace(old, new, 1)
+    ast.parse(bad)  # refused by the checker, not the parser
     with pytest.raises(codecheck.UnsafeSource):
-        codecheck.load(GOOD.replace(old, new, 1), "bad")
+        codecheck.load(bad, "bad")
 
 
 def test_codecheck_limits_are_inclusive():
@@ -338,8 +352,9 @@ def test_codecheck_limits_are_inclusive():
     pad = "#" * (codecheck._MAX_SOURCE - len(GOOD) - 1) + "\n"
     assert len(GOOD + pad) == codecheck._MAX_SOURCE
     codecheck.load(GOOD + pad, "largest")
-    with pytest.raises(codecheck.UnsafeSource, match="too large"):
-        codecheck.load(GOOD + pad + "\n", "too large")
+    for source in (GOOD + pad + "\n", None, b"import numpy\n"):
+        with pytest.raises(codecheck.UnsafeSource, match="missing or too large"):
+            codecheck.load(source, "too large")
 
 
 def test_codecheck_loads_are_memoized_and_import_numpy_only():
