@@ -121,6 +121,9 @@ def load(name: str, inputs: dict[str, Any], decode: Callable[[Any], Any]) -> Any
         if not isinstance(payload, str) or _sha256(payload) != entry.get("sha256"):
             raise ValueError("checksum mismatch")
         return decode(json.loads(payload))
+    except NotADirectoryError as exc:  # the folder's path runs through a file
+        _give_up(directory, exc)
+        return None
     except (OSError, ValueError, TypeError, KeyError, RecursionError, MemoryError) as exc:
         _warn(f"ignoring invalid derivation cache entry {path} ({exc}); recomputing it")
         return None

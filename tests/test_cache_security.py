@@ -164,6 +164,27 @@ def test_an_entry_larger_than_any_derivation_is_not_read(
     assert (f"{cache._MAX_ENTRY + 1} bytes, more than an entry can be" in err) == refused, err
 
 
+def test_a_planted_huge_file_is_refused_unread(tmp_path, monkeypatch, capsys):
+    """A (sparse) 1 GiB entry: the limit stands between the largest real entry (below) and
+    what a planted file could make the process read."""
+    monkeypatch.setenv("SWIMGEOM_CACHE", str(tmp_path))
+    with open(entry(LOW, "low_re-rft"), "wb") as f:
+        f.truncate(2**30)
+    assert cache.load("low_re-rft", LOW, swimmer._decode) is None
+    assert f"{2**30} bytes, more than an entry can be" in capsys.readouterr().err
+
+
+@pytest.mark.slow  # the high-Re derivation, if the session's cache lacks it
+def test_the_largest_entry_is_well_inside_the_limit(capsys):
+    """The high-Re derivation's entry (the largest the pipeline writes) is read back, with a
+    margin of ten for larger derivations."""
+    inputs = derive("high_re").cache_inputs
+    name = "-".join(inputs.values())
+    assert 10 * entry(inputs, name).stat().st_size < cache._MAX_ENTRY
+    assert cache.load(name, inputs, swimmer._decode) is not None
+    assert "ignoring" not in capsys.readouterr().err
+
+
 def test_keys_do_not_depend_on_the_order_of_the_inputs():
     assert cache.key({"regime": "low_re", "drag_model": "rft"}) == cache.key(LOW)
     assert cache.key(dict(reversed(LOW.items()))) == cache.key(LOW)
@@ -232,6 +253,7 @@ def test_unusable_cache_warns_once_and_computes(tmp_path, kind):
     assert out.returncode == 0, out.stderr
     assert json.loads(out.stdout)["A"][2][0] == pytest.approx(-0.2567237185088817)
     assert out.stderr.count("is not usable") == 1 and "going on without caching" in out.stderr
+    assert out.stderr.count("swimgeom:") == 1, out.stderr  # and nothing tried to read it
 
 
 @pytest.mark.slow  # a cold derivation in a fresh process
