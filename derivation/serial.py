@@ -33,7 +33,7 @@ def encode(obj: Any) -> Any:
     if obj is sp.pi:
         return ["pi"]
     if isinstance(obj, sp.Symbol):
-        return ["S", obj.name, dict(sorted(obj._assumptions_orig.items()))]
+        return ["S", obj.name, dict(obj._assumptions_orig)]
     head = type(obj).__name__
     if HEADS.get(head) is type(obj):
         return [head, *(encode(a) for a in obj.args)]

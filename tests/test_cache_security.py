@@ -277,11 +277,74 @@ def test_serial_round_trip_is_exact(regime):
 
 @pytest.mark.parametrize(
     "tree",
-    [["Exec", "1"], ["S", "x", {"__class__": True}], ["Q", 1, 0], ["Q", 10**300, 1], "x", None],
+    [
+        ["Exec", "1"],
+        "x",
+        None,
+        True,  # a bool is not an integer here
+        1.5,
+        [],
+        [1, 2],
+        ["Q", 1, 0],
+        ["Q", 1, -2],
+        ["Q", 10**300, 1],
+        ["Q", 1.5, 2],
+        ["Q", True, 2],
+        ["Q", 1],
+        ["Q", 1, 2, 3],
+        ["pi", 1],
+        ["S", "x", {"__class__": True}],
+        ["S", "x", {"positive": 1}],
+        ["S", 1, {}],
+        ["S", "x", []],
+        ["S", "x"],
+        ["Matrix", 2, 2, [1, 2, 3]],
+        ["Matrix", -1, 0, []],
+        ["Matrix", 0, -1, []],
+        ["Matrix", -1, -1, [1]],
+        ["Matrix", 1, 1, "x"],
+        ["Matrix", 1, 1, [["Exec"]]],
+        ["Matrix", 1, 1],
+        ["Add"],
+        ["sin", ["Exec"]],
+        ["Add", 1, ["Q", 1, 0]],
+        10**serial._MAX_INT_DIGITS,  # one digit too many
+        -(10**serial._MAX_INT_DIGITS),
+    ],
 )
 def test_serial_refuses_what_it_does_not_know(tree):
     with pytest.raises(serial.DecodeError):
         serial.decode(tree)
+
+
+@pytest.mark.parametrize(
+    "tree, value",
+    [
+        (
+            10**serial._MAX_INT_DIGITS - 1,
+            sp.Integer(10**serial._MAX_INT_DIGITS - 1),
+        ),  # the longest integer
+        (-(10**serial._MAX_INT_DIGITS - 1), sp.Integer(-(10**serial._MAX_INT_DIGITS - 1))),
+        (["Q", 3, 1], sp.Integer(3)),
+        (["Q", -1, 3], sp.Rational(-1, 3)),
+        (["Matrix", 0, 0, []], sp.zeros(0, 0)),
+        (["Matrix", 1, 2, [0, ["pi"]]], sp.Matrix([[0, sp.pi]])),
+        (["S", "k", {"positive": True}], sp.Symbol("k", positive=True)),
+        (["Pow", ["S", "x", {}], -1], 1 / sp.Symbol("x")),
+    ],
+)
+def test_serial_decodes_the_edges_of_what_it_knows(tree, value):
+    back = serial.decode(tree)
+    assert back == value and sp.srepr(back) == sp.srepr(value)
+
+
+def test_serial_refuses_to_encode_other_kinds():
+    x = sp.Symbol("x")
+    for obj in (sp.exp(x), sp.Float(1.5), sp.E, sp.I, sp.tan(x), 1.5, "x"):
+        with pytest.raises(TypeError, match="cannot serialize"):
+            serial.encode(obj)
+    s = sp.Symbol("s", real=True, positive=True)
+    assert serial.encode(s) == ["S", "s", {"positive": True, "real": True}]
 
 
 GOOD = '''\
