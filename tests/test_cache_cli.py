@@ -10,6 +10,9 @@ import pytest
 
 from swimgeom.cli import main
 from swimgeom.derivation import cache, derive
+from swimgeom.derivation.codegen import generate_c, generate_js
+from swimgeom.derivation.numeric import evaluator_source
+from swimgeom.derivation.parameters import REGIMES
 
 
 def test_cache_hit_is_fast_and_keyed(derivation_cache):
@@ -122,6 +125,12 @@ def test_codegen_is_deterministic(tmp_path, derivation_cache):
         "swimgeom_low_re.js",
         "swimgeom_low_re.py",
     ]
+    d = derive("low_re")  # and each file is its printer's output
+    header, source = generate_c(d)
+    assert outs[0]["swimgeom_low_re.h"].decode() == header
+    assert outs[0]["swimgeom_low_re.c"].decode() == source
+    assert outs[0]["swimgeom_low_re.py"].decode() == evaluator_source("low_re", d.variant)
+    assert outs[0]["swimgeom_low_re.js"].decode() == generate_js(d)
 
 
 def test_codegen_checks_every_target_before_deriving(tmp_path, monkeypatch, capsys):
@@ -143,3 +152,6 @@ def test_codegen_checks_every_target_before_deriving(tmp_path, monkeypatch, caps
     assert main(["codegen", "--out", str(tmp_path), "--regime", "high_re"]) == 2
     assert "derived" in capsys.readouterr().err
     assert checked == [f"swimgeom_high_re.{ext}" for ext in ("h", "c", "py", "js")]
+    checked.clear()
+    assert main(["codegen", "--out", str(tmp_path)]) == 2  # both regimes by default
+    assert checked == [f"swimgeom_{r}.{e}" for r in REGIMES for e in ("h", "c", "py", "js")]
