@@ -449,6 +449,7 @@ def test_codecheck_loads_are_memoized_and_import_numpy_only():
     assert codecheck.load(GOOD, "memo") is ns
     importer = ns["__builtins__"]["__import__"]
     assert importer("numpy", {}, {}, None, 0) is importer("numpy") is np  # __import__ defaults
+    assert importer("".join(["num", "py"])) is np  # equal to the literal, not the same object
     for args in [
         ("math",),
         ("os",),
