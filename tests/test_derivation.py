@@ -404,15 +404,3 @@ def test_structural_options_and_entries_are_checked():
             entry_index(bad)
     with pytest.raises(ParameterError, match="must be ROW,COL"):
         entry_index("1,1,1")
-
-
-def test_tolerances_are_checked_by_name():
-    from swimgeom.derivation.parameters import check_tolerance
-
-    assert check_tolerance("1e-13") == 1e-13 and check_tolerance(5e-3, "sweep tol") == 5e-3
-    for bad in ("tight", None, [1e-8]):
-        with pytest.raises(ParameterError, match=r"sweep tol .* is not a number"):
-            check_tolerance(bad, "sweep tol")
-    for bad in (1e-14, 1e-2, float("nan"), -1.0):
-        with pytest.raises(ParameterError, match=r"tolerance .* must be in \[1e-13, 0.01\)"):
-            check_tolerance(bad)

@@ -1,6 +1,7 @@
 """derivation/parameters.py: the defaults, every check and message, which options apply to
 which model, and the symbol values parameters determine (no derivation runs here)."""
 
+import dataclasses
 import re
 from fractions import Fraction
 from math import pi
@@ -9,8 +10,10 @@ import pytest
 
 from swimgeom.derivation.parameters import (
     PARAMETERS,
+    TOLERANCE_RANGE,
     ParameterError,
     canonical,
+    check_tolerance,
     link_half_lengths,
     parse_params,
     resolve,
@@ -120,6 +123,34 @@ def test_the_physical_bounds(regime, name, accepted, refused):
             p.validate(value)
 
 
+def test_the_table_is_read_only():
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        PARAMETERS["low_re"]["length"].default = 2
+
+
+@pytest.mark.parametrize(
+    "regime, name, bound",
+    [
+        ("low_re", "length", 0),
+        ("low_re", "link_ratio", 0),
+        ("low_re", "drag_ratio", 0),
+        ("low_re", "drag_coefficient", 0),
+        ("low_re", "viscosity", 0),
+        ("low_re", "aspect_ratio", 1),  # its span starts at 1.5: the bound the schema states
+        ("high_re", "length", 0),
+        ("high_re", "link_ratio", 0),
+        ("high_re", "aspect_ratio", 1),
+        ("high_re", "fluid_density", 0),
+        ("high_re", "body_density", 0),
+    ],
+)
+def test_positive_quantities_say_so(regime, name, bound):
+    """What the message, the config schema's exclusiveMinimum and the FMU's min state."""
+    for value in (bound, bound - 1):
+        with pytest.raises(ParameterError, match=rf"{name}={value!r} must be > {bound}$"):
+            PARAMETERS[regime][name].validate(value)
+
+
 def test_choices_are_named_in_the_message():
     p = PARAMETERS["high_re"]["added_mass"]
     assert p.validate("none") == "none"
@@ -165,6 +196,8 @@ def test_low_re_options_apply_to_their_model():
             resolve("low_re", **{name: value})
     with pytest.raises(ParameterError, match="resolution applies to hydrodynamics=coupled or"):
         resolve("low_re", resolution=16)
+    with pytest.raises(ParameterError, match="parameter aspect_ratio applies"):
+        resolve("low_re", viscosity=2, aspect_ratio=8)  # the first in the table
     for model in ("coupled", "decoupled"):
         got = resolve("low_re", hydrodynamics=model)
         assert (got["aspect_ratio"], got["viscosity"], got["joint_gap"]) == (20, 1, 0.1)
@@ -227,8 +260,8 @@ def test_structure_names_the_derivation():
 @pytest.mark.parametrize("regime", ["low_re", "high_re"])
 def test_link_lengths_add_up_to_the_swimmer(regime):
     assert link_half_lengths(regime, {}) == pytest.approx((1 / 6,) * 3, rel=1e-15)
-    outer, middle, outer_again = link_half_lengths(regime, {"link_ratio": 2, "length": 3})
-    assert (outer, middle) == pytest.approx((0.6, 0.3), rel=1e-15) and outer_again == outer
+    outer, middle, outer_again = link_half_lengths(regime, {"link_ratio": 3, "length": 3})
+    assert (outer, middle) == pytest.approx((9 / 14, 3 / 14), rel=1e-15) and outer_again == outer
     assert 2 * (outer + middle + outer_again) == pytest.approx(3, rel=1e-15)
 
 
@@ -266,3 +299,36 @@ def test_symbol_values_in_another_number_type():
     v = symbol_values("low_re", resolve("low_re", length=2), number=Fraction)
     assert v == {"L": Fraction(1, 3), "lamda": 1, "k": 2, "r": 2}
     assert all(type(x) is Fraction for x in v.values())
+
+
+def test_names_read_at_run_time_are_compared_by_value():
+    """A regime or choice parsed from a command line or config is equal to the literal, not
+    the same object."""
+
+    def fresh(text):
+        return "".join(list(text))
+
+    literal = "low_re"
+    assert fresh(literal) == literal and fresh(literal) is not literal
+    with pytest.raises(ParameterError, match="resolution applies to .*decoupled is closed"):
+        resolve("low_re", hydrodynamics=fresh("decoupled"), resolution=16)
+    with pytest.raises(ParameterError, match="resolution applies to .*decoupled is closed"):
+        resolve("high_re", hydrodynamics=fresh("decoupled"), resolution=64)
+    coupled = resolve("high_re", hydrodynamics="coupled", added_mass=fresh("paper"))
+    assert coupled["added_mass"] == "paper"
+    assert symbol_values(fresh("low_re"), resolve("low_re"))["k"] == 2
+    assert structure(fresh("high_re"), resolve("high_re")) == {
+        "regime": "high_re",
+        "added_mass": "ideal_fluid",
+    }
+
+
+def test_tolerances_are_checked_by_name():
+    assert check_tolerance("1e-13") == 1e-13 and check_tolerance(5e-3, "sweep tol") == 5e-3
+    assert check_tolerance(TOLERANCE_RANGE[0]) == TOLERANCE_RANGE[0]  # inclusive below
+    for bad in ("tight", None, [1e-8]):
+        with pytest.raises(ParameterError, match=r"sweep tol .* is not a number"):
+            check_tolerance(bad, "sweep tol")
+    for bad in (1e-14, 1e-2, float("nan"), -1.0):
+        with pytest.raises(ParameterError, match=r"tolerance .* must be in \[1e-13, 0.01\)"):
+            check_tolerance(bad)
