@@ -395,8 +395,7 @@ def symbol_values(
     rho = number(params["fluid_density"])
     rho_b = rho if params["body_density"] is None else number(params["body_density"])
     kappa = {"paper": 1, "potential_flow": pi / 8, "none": 0}[params["added_mass"]]
-    gap = params["joint_gap"] if params["joint_gap"] is not None else 0
-    major = half * (1 - number(gap) / 2)
+    major = half * (1 - number(params["joint_gap"]) / 2)  # resolve() fills the gap
     return {
         "L": half,
         "lamda": ratio,

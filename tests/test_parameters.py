@@ -188,6 +188,18 @@ def test_link_ratio_needs_the_papers_model(regime):
     assert resolve(regime, link_ratio=0.5)["link_ratio"] == 0.5
 
 
+@pytest.mark.parametrize("regime", ["low_re", "high_re"])
+def test_only_equal_links_for_the_solvers(regime):
+    for ratio in (0.5, 2):
+        with pytest.raises(ParameterError, match=f"link_ratio={ratio} applies to"):
+            resolve(regime, hydrodynamics="coupled", link_ratio=ratio)
+
+
+def test_the_first_refused_drag_option_is_named():
+    with pytest.raises(ParameterError, match=r"drag_ratio=3 applies to hydrodynamics=paper"):
+        resolve("low_re", hydrodynamics="coupled", drag_coefficient=2, drag_ratio=3)
+
+
 def test_low_re_options_apply_to_their_model():
     """The paper's RFT model refuses the Stokes models' options; those refuse RFT's; the
     Stokes models fill their defaults and keep what is given."""
@@ -316,6 +328,13 @@ def test_names_read_at_run_time_are_compared_by_value():
         resolve("high_re", hydrodynamics=fresh("decoupled"), resolution=64)
     coupled = resolve("high_re", hydrodynamics="coupled", added_mass=fresh("paper"))
     assert coupled["added_mass"] == "paper"
+    assert resolve("high_re", hydrodynamics=fresh("paper"), link_ratio=2)["link_ratio"] == 2
+    with pytest.raises(ParameterError, match="resolution applies to .*the paper's model"):
+        resolve("high_re", hydrodynamics=fresh("paper"), resolution=64)
+    with pytest.raises(ParameterError, match="aspect_ratio applies to hydrodynamics=coupled or"):
+        resolve("low_re", hydrodynamics=fresh("paper"), aspect_ratio=8)
+    stokes = resolve("low_re", hydrodynamics="coupled", drag_model=fresh("rft"), drag_ratio=2.0)
+    assert (stokes["drag_model"], stokes["drag_ratio"]) == ("rft", 2.0)  # the defaults, equal
     assert symbol_values(fresh("low_re"), resolve("low_re"))["k"] == 2
     assert structure(fresh("high_re"), resolve("high_re")) == {
         "regime": "high_re",
