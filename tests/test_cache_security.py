@@ -254,6 +254,8 @@ def test_unusable_cache_warns_once_and_computes(tmp_path, kind):
     assert json.loads(out.stdout)["A"][2][0] == pytest.approx(-0.2567237185088817)
     assert out.stderr.count("is not usable") == 1 and "going on without caching" in out.stderr
     assert out.stderr.count("swimgeom:") == 1, out.stderr  # and nothing tried to read it
+    reason = "not a folder" if kind == "file" else "Not a directory"
+    assert f"is not usable ({reason}); going on" in out.stderr, out.stderr
 
 
 @pytest.mark.slow  # a cold derivation in a fresh process
