@@ -348,6 +348,6 @@ def test_tolerances_are_checked_by_name():
     for bad in ("tight", None, [1e-8]):
         with pytest.raises(ParameterError, match=r"sweep tol .* is not a number"):
             check_tolerance(bad, "sweep tol")
-    for bad in (1e-14, 1e-2, float("nan"), -1.0):
+    for bad in (1e-14, 1e-2, 0.5, float("nan"), -1.0):  # below, at and above the range
         with pytest.raises(ParameterError, match=r"tolerance .* must be in \[1e-13, 0.01\)"):
             check_tolerance(bad)
