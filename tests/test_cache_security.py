@@ -164,6 +164,17 @@ def test_an_entry_larger_than_any_derivation_is_not_read(
     assert (f"{cache._MAX_ENTRY + 1} bytes, more than an entry can be" in err) == refused, err
 
 
+def test_a_link_to_a_valid_entry_is_not_followed(tmp_path, monkeypatch, capsys):
+    """Even a link to a well-formed entry is refused: the reader opens the entry itself only."""
+    derive("low_re")
+    elsewhere = tmp_path / "elsewhere.json"
+    elsewhere.write_text(entry(LOW, "low_re-rft").read_text())  # from the session's cache
+    monkeypatch.setenv("SWIMGEOM_CACHE", str(tmp_path))
+    os.symlink(elsewhere, entry(LOW, "low_re-rft"))
+    assert cache.load("low_re-rft", LOW, swimmer._decode) is None
+    assert "ignoring invalid derivation cache entry" in capsys.readouterr().err
+
+
 def test_a_planted_huge_file_is_refused_unread(tmp_path, monkeypatch, capsys):
     """A (sparse) 1 GiB entry: the limit stands between the largest real entry (below) and
     what a planted file could make the process read."""
