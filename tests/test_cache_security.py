@@ -493,7 +493,8 @@ def test_entries_are_keyed_by_sympy_version_and_source(tmp_path, monkeypatch):
     monkeypatch.setenv("SWIMGEOM_CACHE", str(tmp_path / "cache"))
     derive("low_re")
     before = cache.key(LOW)
-    assert entry(LOW, "low_re-rft").exists()
+    # the entry alone: no temporary, and no provenance record (a cache is not a result)
+    assert [p.name for p in (tmp_path / "cache").iterdir()] == [entry(LOW, "low_re-rft").name]
 
     monkeypatch.setattr(cache, "version", lambda name: "0.0.0-other")
     assert cache.key(LOW) != before
