@@ -28,7 +28,7 @@ from swimgeom.files.write import write_atomic
 
 FORMAT = 2  # 1 was pickle
 _SOURCE_DIR = Path(__file__).parent
-_MAX_ENTRY = 64 * 2**20  # bytes; the largest entry (high Re derivation) is ~1.5 MB
+_MAX_ENTRY = 64 * 2**20  # bytes; the largest entry (the high-Re derivation) is ~5.4 MB
 _unusable: set[Path] = set()  # folders already reported unusable in this process
 
 
