@@ -161,7 +161,8 @@ def test_an_entry_larger_than_any_derivation_is_not_read(
         f.truncate(cache._MAX_ENTRY + extra)
     assert cache.load("low_re-rft", LOW, swimmer._decode) is None
     err = capsys.readouterr().err
-    assert (f"{cache._MAX_ENTRY + 1} bytes, more than an entry can be" in err) == refused, err
+    assert ("more than an entry can be" in err) == refused, err
+    assert not refused or f"({cache._MAX_ENTRY + 1} bytes, more than" in err
 
 
 def test_a_link_to_a_valid_entry_is_not_followed(tmp_path, monkeypatch, capsys):
