@@ -105,13 +105,6 @@ def test_every_number_is_checked_at_its_edges(p):
         ("low_re", "joint_gap", (1e-3, 1.9), (0, 1.91)),  # spheroids never touch
         ("low_re", "resolution", (8, 96), (7, 97, 8.5)),
         ("high_re", "resolution", (16, 4096), (15, 4097, 16.5)),
-        ("low_re", "link_ratio", (1e-6, 0.2, 5, 1e6), (0, -1)),
-        ("low_re", "drag_ratio", (1e-12, 1.2, 6, 1e12), (0,)),
-        ("low_re", "length", (1e-3, 1e3), (0, -1)),
-        ("low_re", "drag_coefficient", (0.3, 3), (0,)),
-        ("low_re", "viscosity", (1e-3, 1e3), (0,)),
-        ("high_re", "fluid_density", (0.3, 3), (0,)),
-        ("high_re", "body_density", (0.3, 3), (0,)),
     ],
 )
 def test_the_physical_bounds(regime, name, accepted, refused):
@@ -129,23 +122,26 @@ def test_the_table_is_read_only():
 
 
 @pytest.mark.parametrize(
-    "regime, name, bound",
+    "regime, name, bound, typical",
     [
-        ("low_re", "length", 0),
-        ("low_re", "link_ratio", 0),
-        ("low_re", "drag_ratio", 0),
-        ("low_re", "drag_coefficient", 0),
-        ("low_re", "viscosity", 0),
-        ("low_re", "aspect_ratio", 1),  # its span starts at 1.5: the bound the schema states
-        ("high_re", "length", 0),
-        ("high_re", "link_ratio", 0),
-        ("high_re", "aspect_ratio", 1),
-        ("high_re", "fluid_density", 0),
-        ("high_re", "body_density", 0),
+        ("low_re", "length", 0, (1e-3, 1e3)),
+        ("low_re", "link_ratio", 0, (1e-6, 0.2, 5, 1e6)),
+        ("low_re", "drag_ratio", 0, (1e-12, 1.2, 6, 1e12)),
+        ("low_re", "drag_coefficient", 0, (0.3, 3)),
+        ("low_re", "viscosity", 0, (1e-3, 1e3)),
+        ("low_re", "aspect_ratio", 1, (20,)),  # its span starts at 1.5: the schema states 1
+        ("high_re", "length", 0, (1e-3, 1e3)),
+        ("high_re", "link_ratio", 0, (1e-6, 0.2, 5, 1e6)),
+        ("high_re", "aspect_ratio", 1, (10,)),
+        ("high_re", "fluid_density", 0, (0.3, 3)),
+        ("high_re", "body_density", 0, (0.3, 3)),
     ],
 )
-def test_positive_quantities_say_so(regime, name, bound):
-    """What the message, the config schema's exclusiveMinimum and the FMU's min state."""
+def test_positive_quantities_say_so(regime, name, bound, typical):
+    """The bound the message, the config schema's exclusiveMinimum and the FMU's min state;
+    values across the useful range pass it."""
+    for value in typical:
+        assert PARAMETERS[regime][name].validate(value) == value
     for value in (bound, bound - 1):
         with pytest.raises(ParameterError, match=rf"{name}={value!r} must be > {bound}$"):
             PARAMETERS[regime][name].validate(value)
