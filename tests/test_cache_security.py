@@ -85,6 +85,7 @@ def test_planted_pickles_are_never_loaded(tmp_path):
     assert not marker.exists()
 
 
+@pytest.mark.slow  # generates the numpy module afresh
 def test_planted_generated_code_does_not_run(tmp_path, monkeypatch, capsys):
     """A numpy-module entry with matching key and checksum but hostile source is refused,
     recomputed and overwritten; the hostile line never runs."""
@@ -227,6 +228,7 @@ def test_cached_parts_of_the_wrong_shape_are_refused():
             swimmer._decode({**good, **change})
 
 
+@pytest.mark.slow  # a cold derivation
 def test_a_bad_entry_heals(tmp_path, monkeypatch, capsys):
     """A refused entry is recomputed and overwritten: the next derivation reads it quietly."""
     d = derive("low_re")
@@ -487,6 +489,7 @@ def test_generated_code_runs_without_builtins():
     assert set(ns["__builtins__"]) == {"__import__"}
 
 
+@pytest.mark.slow  # two cold derivations
 def test_entries_are_keyed_by_sympy_version_and_source(tmp_path, monkeypatch):
     """A new SymPy or an edited derivation source gives a new key: the old entry is not read,
     the derivation runs again and is stored under the new key."""
@@ -520,6 +523,7 @@ def test_entries_are_keyed_by_sympy_version_and_source(tmp_path, monkeypatch):
     assert cache.key(LOW) != before and cache.key(LOW_NUMPY) != numpy_before
 
 
+@pytest.mark.slow  # a derivation in a fresh process
 def test_fingerprint_covers_every_module_the_derivation_imports():
     """Every derivation module imported by derive() is in the derivation's fingerprint, and
     with codegen's in the generated code's."""

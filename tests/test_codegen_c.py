@@ -77,6 +77,7 @@ def test_c_matches_the_numpy_module_at_random_parameters(tmp_path, regime, rando
             np.testing.assert_allclose(np.array(only).reshape(3, 2), want.A, atol=1e-12)
 
 
+@pytest.mark.slow  # compiles the generated C
 def test_trig_entry_points_refuse_any_piece_that_is_not_finite(tmp_path):
     """A coefficient table with one NaN entry (as an overflowing or corrupted caller's would
     be): `geometry_trig` returns -1 exactly when one of the 33 pieces it divides is not

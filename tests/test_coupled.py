@@ -257,6 +257,7 @@ def test_tabulated_connection(tmp_path):
     np.testing.assert_allclose(out.displacement, 0, atol=1e-12)
 
 
+@pytest.mark.slow  # the CLI's table, optimize, sweep and strokes steps in turn
 def test_command_line_steps_on_a_table(tmp_path, capsys):
     """The CLI: inspect solves one shape, table → optimize → sweep and strokes run on the
     table's domain, and misuse is refused with one line naming what is wrong."""

@@ -134,6 +134,7 @@ def test_table_is_deterministic_and_refuses_foreign_points(tmp_path):
         study.run_table(points, "link_ratio", table, meta)
 
 
+@pytest.mark.slow  # builds a decoupled connection table
 def test_a_decoupled_point_builds_its_own_table():
     """hydrodynamics=decoupled (low Re, spheroids): the point tabulates its connection, and the
     sweep and strokes stay in the table's domain; the peak is the workflow's decoupled one
