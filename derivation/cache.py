@@ -14,6 +14,7 @@ recomputed and overwritten. A cache folder that cannot be used (not a folder, re
 one warning and the run goes on without caching.
 """
 
+import errno
 import hashlib
 import json
 import os
@@ -121,9 +122,6 @@ def load(name: str, inputs: dict[str, Any], decode: Callable[[Any], Any]) -> Any
         if not isinstance(payload, str) or _sha256(payload) != entry.get("sha256"):
             raise ValueError("checksum mismatch")
         return decode(json.loads(payload))
-    except NotADirectoryError as exc:  # the folder's path runs through a file
-        _give_up(directory, exc)
-        return None
     except (OSError, ValueError, TypeError, KeyError, RecursionError, MemoryError) as exc:
         _warn(f"ignoring invalid derivation cache entry {path} ({exc}); recomputing it")
         return None
@@ -153,11 +151,13 @@ def _sha256(text: str) -> str:
 
 
 def _usable(directory: Path) -> bool:
-    """False (reported once) for a cache path that exists but is not a folder."""
+    """False (reported once) for a cache path that is not a folder or runs through a file."""
     if directory in _unusable:
         return False
-    if directory.exists() and not directory.is_dir():
-        _give_up(directory, OSError("not a folder"))
+    existing = next((p for p in (directory, *directory.parents) if p.exists()), directory)
+    if existing.exists() and not existing.is_dir():
+        reason = "not a folder" if existing == directory else os.strerror(errno.ENOTDIR)
+        _give_up(directory, OSError(reason))
         return False
     return True
 
