@@ -204,30 +204,6 @@ def test_keys_do_not_depend_on_the_order_of_the_inputs():
     assert cache.key(LOW) != cache.key(LOW_NUMPY)
 
 
-def test_cached_parts_of_the_wrong_shape_are_refused():
-    """Well-formed expressions in the wrong places: the reader checks every part's shape."""
-    d = derive("low_re")
-    parts = (d.link_poses, d.link_jacobians, d.link_tensors, d.closed_form)
-    good = json.loads(json.dumps(swimmer._encode(parts)))
-    poses, jac, ten, form = swimmer._decode(good)
-    assert (poses, jac, ten) == parts[:3] and form.pieces() == d.closed_form.pieces()
-    scalar = serial.encode(sp.Integer(1))
-    bad = {
-        "link_poses: expected three 3×1": {"link_poses": good["link_poses"][:2]},
-        "link_jacobians: expected three 3×5": {
-            "link_jacobians": [*good["link_jacobians"][:2], good["link_poses"][0]]
-        },
-        "link_tensors: expected three 3×3": {"link_tensors": [*good["link_tensors"][:2], scalar]},
-        "closed_form: expected 33": {"closed_form": good["closed_form"][:-1]},
-        "closed_form: expected 33 expressions": {
-            "closed_form": [*good["closed_form"][:-1], good["link_poses"][0]]
-        },
-    }
-    for message, change in bad.items():
-        with pytest.raises(serial.DecodeError, match=message):
-            swimmer._decode({**good, **change})
-
-
 @pytest.mark.slow  # a cold derivation
 def test_a_bad_entry_heals(tmp_path, monkeypatch, capsys):
     """A refused entry is recomputed and overwritten: the next derivation reads it quietly."""

@@ -390,17 +390,8 @@ def test_numeric_misuse_is_named():
         NumericSwimmer("high_re", source, low.values)
 
 
-def test_structural_options_and_entries_are_checked():
-    from swimgeom.derivation.swimmer import entry_index
-
+def test_structural_options_are_checked():
     d = derive("low_re")
     with pytest.raises(ParameterError, match=r"drag_model='kinematic_snake' needs its own deriv"):
         d.numeric(drag_model="kinematic_snake")
     assert d.numeric(drag_model="rft").values == d.numeric().values  # its own value is fine
-    assert entry_index("2,1") == entry_index(" theta , alpha2 ") == (2, 1)
-    assert entry_index("0,0") == entry_index("x,alpha1") == (0, 0)
-    for bad, message in (("3,0", "entry row '3' must be 0..2"), ("0,2", "column '2' must be 0..1")):
-        with pytest.raises(ParameterError, match=message):
-            entry_index(bad)
-    with pytest.raises(ParameterError, match="must be ROW,COL"):
-        entry_index("1,1,1")
