@@ -14,6 +14,7 @@ import sympy as sp
 from sympy.core.assumptions import _assume_defined
 
 HEADS = {"Add": sp.Add, "Mul": sp.Mul, "Pow": sp.Pow, "sin": sp.sin, "cos": sp.cos}
+_ARITY = {"Pow": 2, "sin": 1, "cos": 1}  # Add and Mul take one or more
 _ASSUMPTIONS = frozenset(_assume_defined)
 _MAX_INT_DIGITS = 200  # exact coefficients of a derivation are far shorter
 
@@ -71,6 +72,6 @@ def decode(tree: Any) -> Any:
         if not isinstance(entries, list) or rows < 0 or cols < 0 or len(entries) != rows * cols:
             raise DecodeError(f"bad matrix {rows}×{cols}")
         return sp.Matrix(rows, cols, [decode(e) for e in entries])
-    if head in HEADS and args:
+    if head in HEADS and args and len(args) == _ARITY.get(head, len(args)):
         return HEADS[head](*(decode(a) for a in args), evaluate=False)
     raise DecodeError(f"unknown node {head!r:.40} with {len(args)} arguments")

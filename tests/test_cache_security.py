@@ -298,14 +298,22 @@ def test_serial_round_trip_is_exact(regime):
         ["Matrix", 1, 1, [["Exec"]]],
         ["Matrix", 1, 1],
         ["Add"],
+        ["Mul"],
         ["sin", ["Exec"]],
+        ["sin", "x", {}],  # a symbol's fields under another head
+        ["S", "x", {}, 1],
+        ["sin", 1, 2],  # the heads' arities: a wrong one is refused, not a SymPy TypeError
+        ["cos"],
+        ["cos", 1, 2],
+        ["Pow", 1],
+        ["Pow", 1, 2, 3],
         ["Add", 1, ["Q", 1, 0]],
         10**serial._MAX_INT_DIGITS,  # one digit too many
         -(10**serial._MAX_INT_DIGITS),
     ],
 )
 def test_serial_refuses_what_it_does_not_know(tree):
-    with pytest.raises(serial.DecodeError):
+    with pytest.raises(serial.DecodeError):  # not the TypeError or KeyError SymPy would raise
         serial.decode(tree)
 
 
