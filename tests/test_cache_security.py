@@ -285,12 +285,16 @@ def test_serial_round_trip_is_exact(regime):
         ["Q", 1],
         ["Q", 1, 2, 3],
         ["pi", 1],
+        ["sin"],  # no arguments: not π under a head sorting after "pi"
         ["S", "x", {"__class__": True}],
         ["S", "x", {"positive": 1}],
         ["S", 1, {}],
         ["S", "x", []],
         ["S", "x"],
         ["Matrix", 2, 2, [1, 2, 3]],
+        ["Matrix", 1, 1, [1, 2]],
+        ["Mul", 2, 1, [3, 4]],  # a matrix's fields under another head
+        ["Pow", 1, 1, [1]],
         ["Matrix", -1, 0, []],
         ["Matrix", 0, -1, []],
         ["Matrix", -1, -1, [1]],
@@ -331,11 +335,23 @@ def test_serial_refuses_what_it_does_not_know(tree):
         (["Matrix", 1, 2, [0, ["pi"]]], sp.Matrix([[0, sp.pi]])),
         (["S", "k", {"positive": True}], sp.Symbol("k", positive=True)),
         (["Pow", ["S", "x", {}], -1], 1 / sp.Symbol("x")),
+        (["Matrix", 20, 20, [0] * 400], sp.zeros(20, 20)),  # sizes beyond CPython's small ints
     ],
 )
 def test_serial_decodes_the_edges_of_what_it_knows(tree, value):
     back = serial.decode(tree)
     assert back == value and sp.srepr(back) == sp.srepr(value)
+
+
+def test_serial_builds_without_evaluating():
+    """Nodes are built as given, not evaluated: 2³ stays a power, and a planted power of two
+    200-digit integers decodes at once instead of running out of time and memory."""
+    small = serial.decode(["Pow", 2, 3])
+    assert isinstance(small, sp.Pow) and small.args == (2, 3)
+    assert serial.decode(["Add", 1, 1]).args == (1, 1)
+    huge = 10**199
+    big = serial.decode(["Pow", huge, huge])
+    assert isinstance(big, sp.Pow) and big.args == (huge, huge)
 
 
 def test_serial_refuses_to_encode_other_kinds():

@@ -19,6 +19,16 @@ A1, A2 = ALPHA
 LOW, HIGH = SYMBOLS["low_re"], SYMBOLS["high_re"]
 
 
+def test_symbols_carry_their_assumptions():
+    """Joint angles are real and parameters positive: SymPy's simplification relies on it
+    (√(L²) = L, no conjugates), and the cache stores the assumptions with each symbol."""
+    assert all(a.is_real for a in ALPHA) and [a.name for a in ALPHA] == ["alpha1", "alpha2"]
+    for regime, symbols in SYMBOLS.items():
+        assert all(s.is_positive for s in symbols.values()), regime
+        assert all(s.name == n for n, s in symbols.items()), regime
+    assert sp.sqrt(LOW["L"] ** 2) == LOW["L"] and sp.conjugate(A1) == A1
+
+
 def test_exact_numbers():
     """Decimal strings and floats by their shortest repr become exact rationals; SymPy values
     pass through unchanged."""
@@ -97,8 +107,9 @@ def test_link_tensors_of_every_variant():
             kappa * rho * s**4 * (a**2 - b**2) ** 2,
         )
 
+    low = "".join(["low", "_re"])  # names read at run time (a CLI argument) compare by value
     cases = [
-        ("low_re", {"drag_model": "rft"}, rft),
+        (low, {"drag_model": "rft"}, rft),
         ("low_re", {"drag_model": "kinematic_snake"}, snake),
         ("high_re", {"added_mass": "paper"}, lambda s: body(s) + added(s)),
         ("high_re", {"added_mass": "potential_flow"}, lambda s: body(s) + added(s)),
@@ -269,6 +280,7 @@ def test_entry_names_and_numbers():
     assert entry_index("1,alpha2") == entry_index("y,1") == (1, 1)
     refused = {
         "3,0": "entry row '3' must be 0..2 or one of x, y, theta",
+        "5,0": "entry row '5'",
         "0,2": "entry column '2' must be 0..1 or one of alpha1, alpha2",
         "-1,0": "entry row '-1'",
         "alpha1,x": "entry row 'alpha1'",
