@@ -256,6 +256,18 @@ def test_empty_cache_variable_means_the_default(tmp_path):
     assert [p.name for p in tmp_path.iterdir()] == ["results"]
 
 
+def test_serial_round_trip_of_every_kind():
+    """Every kind the format holds, in a hand-made expression and matrix (no derivation)."""
+    x, k = sp.Symbol("x", real=True), sp.Symbol("k", positive=True)
+    e = sp.Rational(-3, 7) * k**2 * sp.sin(x) - sp.pi * sp.cos(2 * x) / k + 12345678901234567890
+    m = sp.Matrix(2, 3, [e, 0, -1, sp.Rational(5, 2), x**-3, sp.Symbol("plain")])
+    for obj in (e, m, sp.Integer(-7), sp.pi, k):
+        back = serial.decode(json.loads(json.dumps(serial.encode(obj))))
+        assert back == obj and sp.srepr(back) == sp.srepr(obj)
+    assert serial.encode(sp.Rational(-3, 7)) == ["Q", -3, 7]
+    assert serial.encode(sp.Matrix([[1, 2]])) == ["Matrix", 1, 2, [1, 2]]
+
+
 @pytest.mark.parametrize(
     "regime",
     ["low_re", pytest.param("high_re", marks=pytest.mark.slow)],  # high Re: 10 s
