@@ -3,6 +3,7 @@ numeric kinematics, the link tensors of every variant, the derivation record's p
 hand-made closed form, what derive() asks the cache for, the cache entry's reader, and entry
 names. The derivations themselves are checked in test_derivation and test_closed_form."""
 
+import dataclasses
 import json
 
 import numpy as np
@@ -107,13 +108,15 @@ def test_link_tensors_of_every_variant():
             kappa * rho * s**4 * (a**2 - b**2) ** 2,
         )
 
-    low = "".join(["low", "_re"])  # names read at run time (a CLI argument) compare by value
+    def run_time(name):  # names read at run time (a CLI argument) are compared by value
+        return "".join(list(name))
+
     cases = [
-        (low, {"drag_model": "rft"}, rft),
-        ("low_re", {"drag_model": "kinematic_snake"}, snake),
+        (run_time("low_re"), {"drag_model": "rft"}, rft),
+        ("low_re", {"drag_model": run_time("kinematic_snake")}, snake),
         ("high_re", {"added_mass": "paper"}, lambda s: body(s) + added(s)),
         ("high_re", {"added_mass": "potential_flow"}, lambda s: body(s) + added(s)),
-        ("high_re", {"added_mass": "none"}, body),
+        ("high_re", {"added_mass": run_time("none")}, body),
     ]
     for regime, variant, want in cases:
         got = swimmer.link_tensors(regime, variant)
@@ -154,6 +157,8 @@ def test_the_record_on_a_hand_made_closed_form():
     assert symbols == LOW and list(symbols) == ["L", "lamda", "k", "r"]
     symbols.clear()  # a copy: the module's table is untouched
     assert d.symbols == LOW
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        d.regime = "high_re"  # the record is read-only
     want = sp.zeros(5, 5)
     for j, t in zip(d.link_jacobians, d.link_tensors, strict=True):
         want += j.T * t * j
