@@ -313,6 +313,7 @@ def test_serial_round_trip_is_exact(regime):
         ["Matrix", 1, 1, "x"],
         ["Matrix", 1, 1, [["Exec"]]],
         ["Matrix", 1, 1],
+        ["Matrix", 1, 1, [1], 5],
         ["Add"],
         ["Mul"],
         ["sin", ["Exec"]],
