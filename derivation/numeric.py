@@ -15,7 +15,9 @@ density (high Re) or drag constant (low Re), and results are scaled back — len
 rows of A, link positions) by L, the metric by its energy scale k L³ (low Re) or ρ L⁴ (high Re).
 So A is exact for any representable length or density; only M's own magnitude scales.
 Where the connection is singular (D = 0, the kinematic snake on α1 = α2) evaluation raises
-:class:`SingularShape` instead of returning NaN.
+:class:`SingularShape` instead of returning NaN or a value of rounding noise: the snake's D
+counts as zero within 64 ε of its largest magnitude on the shape torus (on its singular line,
+rounding leaves |D| ≈ ε max|D| at most shapes, and A would be ~1/ε).
 """
 
 from dataclasses import dataclass
@@ -104,6 +106,12 @@ class NumericSwimmer:
         self._rows = np.array([self._length, self._length, 1.0])[:, None]  # A's x, y rows: L
         self._n = namespace["N_BASE"]
         self._code = namespace
+        self._d_floor, self._hint = 0.0, ""  # D > 0 where Ω₁₁ is positive definite
+        if namespace["STRUCTURE"].get("drag_model") == "kinematic_snake":
+            torus = np.meshgrid(*[np.linspace(-np.pi, np.pi, 33)] * 2)
+            d = self._call("base", *torus)[..., 0]
+            self._d_floor = 64 * np.finfo(float).eps * float(np.max(np.abs(d)))
+            self._hint = ": drag_model=kinematic_snake is singular wherever alpha1 = alpha2"
 
     def _call(self, name: str, alpha1, alpha2) -> np.ndarray:
         a1, a2 = _as_shapes(alpha1, alpha2)
@@ -112,19 +120,14 @@ class NumericSwimmer:
         return np.stack([np.broadcast_to(v, a1.shape) for v in out], axis=-1)
 
     def _check_denominator(self, d: np.ndarray, alpha1, alpha2) -> None:
-        bad = ~(np.isfinite(d) & (d != 0))
+        bad = ~(np.isfinite(d) & (np.abs(d) > self._d_floor))
         if np.any(bad):
             shapes = [np.broadcast_to(np.asarray(a, float), d.shape)[bad] for a in (alpha1, alpha2)]
             a1, a2 = shapes[0][0], shapes[1][0]
             where = "" if d.ndim == 0 else f" ({np.count_nonzero(bad)} of {d.size} shapes)"
-            hint = (
-                ": drag_model=kinematic_snake is singular wherever alpha1 = alpha2"
-                if self.regime == "low_re" and abs(a1 - a2) < 1e-8
-                else ""
-            )
             raise SingularShape(
                 f"the local connection is singular at (alpha1, alpha2) = ({a1:g}, {a2:g}){where}"
-                + hint
+                + self._hint
             )
 
     def connection(self, alpha1, alpha2) -> np.ndarray:

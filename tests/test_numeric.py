@@ -1,0 +1,77 @@
+"""derivation/numeric.py beyond the arrays test_derivation compares with SymPy: the body
+velocity against the fluid's force (or momentum) balance, broadcasting, and the singular shapes
+of the kinematic snake (the cached generated module is used; nothing is derived here)."""
+
+import numpy as np
+import pytest
+
+from swimgeom.derivation.numeric import SingularShape, numeric_swimmer
+
+MODELS = [("low_re", {}), ("low_re", {"drag_ratio": 5, "length": 3}), ("high_re", {})]
+
+
+@pytest.mark.parametrize("regime, params", MODELS)
+def test_body_velocity_balances_the_fluid(regime, params):
+    """ξ = −A ṙ is the body velocity at which the net fluid force and moment on the swimmer
+    vanish (low Re) or its momentum stays zero (high Re): the first block row of Ω [ξ; ṙ]."""
+    s = numeric_swimmer(regime, **params)
+    rng = np.random.default_rng(7)
+    a1, a2 = rng.uniform(-2.5, 2.5, (2, 6))
+    d1, d2 = rng.normal(size=(2, 6))
+    xi = s.body_velocity(a1, a2, d1, d2)
+    assert xi.shape == (6, 3)
+    omega = s.omega(a1, a2)
+    state = np.concatenate([xi, np.stack([d1, d2], axis=-1)], axis=-1)
+    balance = np.einsum("...ij,...j->...i", omega[..., :3, :], state)
+    scale = np.abs(omega[..., :3, 3:]).max() * np.abs(state).max()
+    assert np.abs(balance).max() < 1e-12 * scale
+    assert np.abs(xi).max() > 0.01 * np.abs(state[..., 3:]).max()  # not the trivial ξ = 0
+
+
+def test_body_velocity_broadcasts():
+    """Shapes and joint rates broadcast together; ξ is linear in ṙ."""
+    s = numeric_swimmer("low_re")
+    a1 = np.array([[0.1, -0.4, 0.9], [1.2, 0.0, -1.0]])
+    a2 = np.array([0.3, 0.2, -0.6])
+    rates = np.array([[1.0], [-2.0]])  # one per row of a1, broadcast along it
+    xi = s.body_velocity(a1, a2, rates, 0.5)
+    assert xi.shape == (2, 3, 3)
+    for i in range(2):
+        for j in range(3):
+            a = s.connection(a1[i, j], a2[j])
+            np.testing.assert_allclose(xi[i, j], -a @ [rates[i, 0], 0.5], rtol=1e-14)
+    one = s.body_velocity(0.3, -0.2, 1.0, 0.0) + s.body_velocity(0.3, -0.2, 0.0, 2.0)
+    np.testing.assert_allclose(s.body_velocity(0.3, -0.2, 1.0, 2.0), one, rtol=1e-14)
+    assert s.body_velocity(0.3, -0.2, 1.0, 2.0).shape == (3,)
+
+
+def test_the_snake_is_singular_on_its_whole_line():
+    """On α1 = α2 the snake's D is zero, or rounding noise (≈ ε max|D|) at most shapes; either
+    way every shape there is refused, by connection and geometry alike, with the hint; a
+    shape 1e-6 off the line, away from the fold, is not (A ~ 1/δ there: it is the physics)."""
+    snake = numeric_swimmer("low_re", drag_model="kinematic_snake")
+    line = np.random.default_rng(2).uniform(-np.pi, np.pi, 200)
+    for call in (snake.connection, snake.geometry, snake.metric):
+        with pytest.raises(SingularShape, match=r"\(200 of 200 shapes\): drag_model=kin"):
+            call(line, line)
+    for a in line[:20]:
+        with pytest.raises(SingularShape, match=r"= \([^)]*\): drag_model="):  # no count
+            snake.geometry(a, a)
+    # the line crosses the torus's edge: (π, −π) is the shape (π, π)
+    with pytest.raises(SingularShape, match="wherever alpha1 = alpha2"):
+        snake.connection(np.pi, -np.pi)
+    near = line[np.abs(line) < 2]  # towards the folded shape (π, π) D falls off faster still
+    assert np.all(np.isfinite(snake.connection(near, near + 1e-6)))
+    with pytest.raises(SingularShape, match=r"= \(0.4, 0.4\) \(1 of 3 shapes\)"):
+        snake.geometry([0.1, 0.4, 0.7], [0.3, 0.4, 0.5])
+
+
+@pytest.mark.parametrize("regime", ["low_re", "high_re"])
+def test_positive_definite_models_are_never_refused(regime):
+    """RFT drag and the ideal fluid have D > 0: no shape is refused, even where D is small
+    (a drag ratio of 1e-12 leaves |D| ≈ 1e-16 of its largest value)."""
+    params = {"drag_ratio": 1e-12} if regime == "low_re" else {"aspect_ratio": 1e12}
+    s = numeric_swimmer(regime, **params)
+    axis = np.linspace(-np.pi, np.pi, 73)
+    a1, a2 = np.meshgrid(axis, axis)
+    assert np.all(np.isfinite(s.geometry(a1, a2).A))
