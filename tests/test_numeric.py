@@ -58,7 +58,7 @@ def test_the_snake_is_singular_on_its_whole_line():
         with pytest.raises(SingularShape, match=r"= \([^)]*\): drag_model="):  # no count
             snake.geometry(a, a)
     # the line crosses the torus's edge: (π, −π) is the shape (π, π)
-    with pytest.raises(SingularShape, match="wherever alpha1 = alpha2"):
+    with pytest.raises(SingularShape, match=r"= \(3.14159, -3.14159\): drag_model=kin"):
         snake.connection(np.pi, -np.pi)
     near = line[np.abs(line) < 2]  # towards the folded shape (π, π) D falls off faster still
     assert np.all(np.isfinite(snake.connection(near, near + 1e-6)))
@@ -75,3 +75,39 @@ def test_positive_definite_models_are_never_refused(regime):
     axis = np.linspace(-np.pi, np.pi, 73)
     a1, a2 = np.meshgrid(axis, axis)
     assert np.all(np.isfinite(s.geometry(a1, a2).A))
+
+
+@pytest.mark.parametrize("regime", ["low_re", "high_re"])
+def test_every_array_broadcasts_over_any_shape_of_shapes(regime):
+    """Scalars, 1-D and 2-D arrays of shapes give the arrays of each shape, stacked in front."""
+    s = numeric_swimmer(regime)
+    a1 = np.array([[0.1, -0.4, 0.9], [1.2, 0.0, -1.0]])
+    a2 = np.array([0.3, 0.2, -0.6])
+    arrays = {
+        "connection": (3, 2),
+        "link_poses": (3, 3),
+        "omega": (5, 5),
+    }
+    for name, tail in arrays.items():
+        grid = getattr(s, name)(a1, a2)
+        assert grid.shape == (2, 3, *tail), name
+        for i, j in ((0, 0), (1, 2)):
+            np.testing.assert_array_equal(grid[i, j], getattr(s, name)(a1[i, j], a2[j]), name)
+    jac, djac = s.link_jacobians(a1, a2)
+    assert jac.shape == (2, 3, 3, 3, 5) and djac.shape == (2, 3, 2, 3, 3, 5)
+    one, done = s.link_jacobians(a1[1, 2], a2[2])
+    np.testing.assert_array_equal(jac[1, 2], one)
+    np.testing.assert_array_equal(djac[1, 2], done)
+    g = s.geometry(a1, a2)
+    assert (g.A.shape, g.dA.shape, g.M.shape, g.dM.shape) == (
+        (2, 3, 3, 2),
+        (2, 3, 2, 3, 2),
+        (2, 3, 2, 2),
+        (2, 3, 2, 2, 2),
+    )
+
+
+def test_body_inertia_for_a_regime_named_at_run_time():
+    """A regime read at run time (a command line's) is compared by value."""
+    high = numeric_swimmer("".join(["high", "_re"]))
+    np.testing.assert_allclose(high.body_inertia(), numeric_swimmer("high_re").body_inertia())
