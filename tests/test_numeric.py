@@ -5,7 +5,12 @@ of the kinematic snake (the cached generated module is used; nothing is derived 
 import numpy as np
 import pytest
 
-from swimgeom.derivation.numeric import SingularShape, numeric_swimmer
+from swimgeom.derivation.numeric import (
+    NumericSwimmer,
+    SingularShape,
+    evaluator_source,
+    numeric_swimmer,
+)
 
 MODELS = [("low_re", {}), ("low_re", {"drag_ratio": 5, "length": 3}), ("high_re", {})]
 
@@ -75,6 +80,7 @@ def test_positive_definite_models_are_never_refused(regime):
     axis = np.linspace(-np.pi, np.pi, 73)
     a1, a2 = np.meshgrid(axis, axis)
     assert np.all(np.isfinite(s.geometry(a1, a2).A))
+    assert np.all(np.isfinite(s.connection(a1, a2)))  # the straight shape is on the grid
 
 
 @pytest.mark.parametrize("regime", ["low_re", "high_re"])
@@ -107,7 +113,21 @@ def test_every_array_broadcasts_over_any_shape_of_shapes(regime):
     )
 
 
-def test_body_inertia_for_a_regime_named_at_run_time():
+def test_regimes_named_at_run_time():
     """A regime read at run time (a command line's) is compared by value."""
     high = numeric_swimmer("".join(["high", "_re"]))
     np.testing.assert_allclose(high.body_inertia(), numeric_swimmer("high_re").body_inertia())
+    low = numeric_swimmer("".join(["low", "_re"]), length=2.0)
+    np.testing.assert_allclose(
+        low.metric(0.2, 0.4), numeric_swimmer("low_re", length=2.0).metric(0.2, 0.4)
+    )
+
+
+def test_generated_code_of_the_other_regime_is_refused():
+    for regime, other, variant in (
+        ("low_re", "high_re", {"added_mass": "paper"}),
+        ("high_re", "low_re", {"drag_model": "rft"}),
+    ):
+        source = evaluator_source(other, variant)
+        with pytest.raises(ValueError, match=f"generated code is for .*{other}.*, not {regime}"):
+            NumericSwimmer(regime, source, numeric_swimmer(regime).values)
