@@ -270,6 +270,13 @@ def test_q1_operators_integrate_bilinear_products_exactly(points):
     assert quadrature == pytest.approx(antiderivative(0.3, 3) * antiderivative(-0.2, 2), rel=1e-13)
     with pytest.raises(dataclasses.FrozenInstanceError):
         ops.weights = None
+    # each map at the points themselves: a Q1 function's value and gradient, exactly (the
+    # matrices above are blind to a Gauss point's shape function taken from its mirror point)
+    n1, n2 = grid.mesh()
+    nodal = (0.4 - 0.7 * n1 + 1.1 * n2 + 0.9 * n1 * n2).ravel()  # numbered i2 * n + i1
+    np.testing.assert_allclose(value @ nodal, 0.4 - 0.7 * a1 + 1.1 * a2 + 0.9 * a1 * a2, atol=1e-14)
+    np.testing.assert_allclose(d1 @ nodal, -0.7 + 0.9 * a2, atol=1e-13)
+    np.testing.assert_allclose(d2 @ nodal, 1.1 + 0.9 * a1, atol=1e-13)
 
 
 @pytest.mark.parametrize("name", ["low_re", "high_re"])
@@ -360,13 +367,16 @@ def test_optimized_displacement_is_conjugate(models, coords):
 
 
 def test_frame_outside_grid_is_refused(coords):
-    """Either angle beyond the grid is refused; the grid's edge itself is a shape it holds."""
+    """Either angle beyond the grid is refused; the grid's edge itself, to rounding, is a shape
+    it holds."""
     oc = coords["low_re"]
     for shape in ((4.0, 0.0), (0.0, -4.0), ([0.0, 0.1], [0.2, 3.2])):
         with pytest.raises(ValueError, match="outside the optimized-coordinate grid"):
             oc.frame(*shape)
     h, dh = oc.frame([np.pi, -np.pi], [-np.pi, np.pi])
     assert np.all(np.isfinite(h)) and np.all(np.isfinite(dh))
+    edge = np.pi * (1 + 5e-13)  # rounding beyond the edge (a stroke's corner) is the edge
+    assert np.all(np.isfinite(oc.frame(edge, -edge)[0]))
 
 
 def test_paper_claims_low_re(models, coords):
