@@ -2,6 +2,8 @@
 velocity against the fluid's force (or momentum) balance, broadcasting, and the singular shapes
 of the kinematic snake (the cached generated module is used; nothing is derived here)."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -71,6 +73,18 @@ def test_the_snake_is_singular_on_its_whole_line():
         snake.geometry([0.1, 0.4, 0.7], [0.3, 0.4, 0.5])
 
 
+@pytest.mark.parametrize("ratio", [1e-3, 1e3])
+def test_the_snakes_floor_scales_with_its_denominator(ratio):
+    """Unequal links change D's magnitude by orders (max |D| ≈ 0.5 at λ = 1e-3, 2e6 at 1e3),
+    and its rounding noise on the line with it: the line is refused at either, and shapes off
+    it are not."""
+    snake = numeric_swimmer("low_re", drag_model="kinematic_snake", link_ratio=ratio)
+    line = np.random.default_rng(4).uniform(-2, 2, 100)
+    with pytest.raises(SingularShape, match=r"\(100 of 100 shapes\)"):
+        snake.connection(line, line)
+    assert np.all(np.isfinite(snake.connection(line, line + 1e-3)))
+
+
 @pytest.mark.parametrize("regime", ["low_re", "high_re"])
 def test_positive_definite_models_are_never_refused(regime):
     """RFT drag and the ideal fluid have D > 0: no shape is refused, even where D is small
@@ -105,6 +119,8 @@ def test_every_array_broadcasts_over_any_shape_of_shapes(regime):
     np.testing.assert_array_equal(jac[1, 2], one)
     np.testing.assert_array_equal(djac[1, 2], done)
     g = s.geometry(a1, a2)
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        g.A = None  # read-only
     assert (g.A.shape, g.dA.shape, g.M.shape, g.dM.shape) == (
         (2, 3, 3, 2),
         (2, 3, 2, 3, 2),
