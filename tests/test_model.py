@@ -9,7 +9,7 @@ from scipy.integrate import solve_ivp
 
 from swimgeom.derivation import derive
 from swimgeom.model import analysis, estimates, gait, se2, strokes
-from swimgeom.model.coordinates import optimize, q1_operators
+from swimgeom.model.coordinates import OptimizedCoordinates, optimize, q1_operators
 from swimgeom.model.fields import Grid, original
 
 LOOPS = [
@@ -338,6 +338,72 @@ def test_optimized_theta_field(models, coords, name):
     assert np.sqrt(np.mean(d_new**2)) < 0.1 * np.sqrt(np.mean(d_old**2))
     # re-zeroed at the origin shape
     assert abs(oc.frame(0.0, 0.0)[0][2]) < 1e-12
+
+
+class GradientField:
+    """A stand-in connection whose θ field is the gradient of φ = 0.3 sin α1 + 0.2 α2 +
+    0.1 α1 α2 + 0.05 α2², with no symmetry (every model here is head-tail symmetric, which
+    zeroes β_θ at the origin by itself), and no x or y field."""
+
+    @staticmethod
+    def phi(a1, a2):
+        return 0.3 * np.sin(a1) + 0.2 * a2 + 0.1 * a1 * a2 + 0.05 * a2**2
+
+    def geometry(self, a1, a2):
+        a1, a2 = np.broadcast_arrays(np.asarray(a1, float), np.asarray(a2, float))
+        a = np.zeros((*a1.shape, 3, 2))
+        a[..., 2, 0] = -(0.3 * np.cos(a1) + 0.1 * a2)  # fields are −A
+        a[..., 2, 1] = -(0.2 + 0.1 * a1 + 0.1 * a2)
+        return types.SimpleNamespace(A=a, dA=np.zeros((*a1.shape, 2, 3, 2)))
+
+
+def test_optimized_theta_of_a_gradient_field_is_its_potential():
+    """A⃗^θ = ∇φ is all gradient: β_θ = −(φ − φ(0)) (zero at the origin shape, not at the
+    pinned corner node), converging at the nodes at fourth order on this field (measured
+    4.009, 4.001: Q1 elements superconverge at the nodes of a uniform grid); with no x and y
+    fields the shift is zero."""
+    errors = []
+    for points in (9, 17, 33):
+        grid = Grid(points, 2.0)
+        oc = optimize(GradientField(), grid)
+        a1, a2 = grid.mesh()
+        errors.append(np.max(np.abs(oc.beta_theta + GradientField.phi(a1, a2))))
+        assert abs(oc.frame(0.0, 0.0)[0][2]) < 1e-14
+        assert np.max(np.abs(oc.beta_x)) < 1e-14 and np.max(np.abs(oc.beta_y)) < 1e-14
+    rates = np.log2(np.array(errors[:-1]) / errors[1:])
+    assert errors[-1] < 1e-7 and np.all((rates > 3.7) & (rates < 4.3)), (errors, rates)
+
+
+def test_optimized_frame_is_the_bicubic_interpolant_of_beta():
+    """Nodal values of cubic polynomials come back exactly between the nodes, with their
+    gradients; the record is read-only; a narrow grid holds its own edge."""
+    grid = Grid(7, 0.5)
+    a1, a2 = grid.mesh()
+    cubic = [
+        0.2 + a1**3 - 0.5 * a1 * a2**2,
+        a2**3 + 0.3 * a1**2 * a2 - a1,
+        0.7 * a1**2 * a2 + 0.1 * a2**2,
+    ]
+    oc = OptimizedCoordinates(grid, *cubic)
+    p1, p2 = np.array([0.13, -0.41, 0.5]), np.array([-0.27, 0.33, -0.5])
+    h, dh = oc.frame(p1, p2)
+    want = np.stack(
+        [
+            0.2 + p1**3 - 0.5 * p1 * p2**2,
+            p2**3 + 0.3 * p1**2 * p2 - p1,
+            0.7 * p1**2 * p2 + 0.1 * p2**2,
+        ],
+        axis=-1,
+    )
+    np.testing.assert_allclose(h, want, atol=1e-13)
+    d1 = np.stack([3 * p1**2 - 0.5 * p2**2, 0.6 * p1 * p2 - 1, 1.4 * p1 * p2], axis=-1)
+    d2 = np.stack([-p1 * p2, 3 * p2**2 + 0.3 * p1**2, 0.7 * p1**2 + 0.2 * p2], axis=-1)
+    np.testing.assert_allclose(dh, np.stack([d1, d2], axis=-2), atol=1e-12)
+    assert np.all(np.isfinite(oc.frame(0.5 * (1 + 5e-13), -0.5)[0]))
+    with pytest.raises(ValueError, match="outside"):
+        oc.frame(0.5 * (1 + 1e-11), 0.0)
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        oc.beta_x = None
 
 
 @pytest.mark.parametrize("name", ["low_re", "high_re"])
