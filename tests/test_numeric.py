@@ -71,6 +71,8 @@ def test_the_snake_is_singular_on_its_whole_line():
     assert np.all(np.isfinite(snake.connection(near, near + 1e-6)))
     with pytest.raises(SingularShape, match=r"= \(0.4, 0.4\) \(1 of 3 shapes\)"):
         snake.geometry([0.1, 0.4, 0.7], [0.3, 0.4, 0.5])
+    with pytest.raises(SingularShape, match=r"= \(0.1, 0.1\) \(2 of 3 shapes\)"):  # the first
+        snake.connection([0.1, 0.4, 0.7], [0.1, 0.5, 0.7])
 
 
 @pytest.mark.parametrize("ratio", [1e-3, 1e3])
