@@ -16,8 +16,8 @@ rows of A, link positions) by L, the metric by its energy scale k L³ (low Re) o
 So A is exact for any representable length or density; only M's own magnitude scales.
 Where the connection is singular (D = 0, the kinematic snake on α1 = α2) evaluation raises
 :class:`SingularShape` instead of returning NaN or a value of rounding noise: the snake's D
-counts as zero within 64 ε of its largest magnitude on the shape torus (on its singular line,
-rounding leaves |D| ≈ ε max|D| at most shapes, and A would be ~1/ε).
+counts as zero within 16 ε of its largest magnitude on the shape torus (on its singular line
+rounding leaves up to 4 ε max|D|, measured for link ratios 1e-6 to 1e6, and A would be ~1/ε).
 """
 
 from dataclasses import dataclass
@@ -110,7 +110,7 @@ class NumericSwimmer:
         if namespace["STRUCTURE"].get("drag_model") == "kinematic_snake":
             torus = np.meshgrid(*[np.linspace(-np.pi, np.pi, 33)] * 2)
             d = self._call("base", *torus)[..., 0]
-            self._d_floor = 64 * np.finfo(float).eps * float(np.max(np.abs(d)))
+            self._d_floor = 16 * np.finfo(float).eps * float(np.max(np.abs(d)))
             self._hint = ": drag_model=kinematic_snake is singular wherever alpha1 = alpha2"
 
     def _call(self, name: str, alpha1, alpha2) -> np.ndarray:

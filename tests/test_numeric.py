@@ -78,8 +78,8 @@ def test_the_snake_is_singular_on_its_whole_line():
 @pytest.mark.parametrize("ratio", [1e-3, 1e3])
 def test_the_snakes_floor_scales_with_its_denominator(ratio):
     """Unequal links change D's magnitude by orders (max |D| ≈ 0.5 at λ = 1e-3, 2e6 at 1e3),
-    and its rounding noise on the line with it: the line is refused at either, and shapes off
-    it are not."""
+    and its rounding noise on the line with it: the line is refused at either, and shapes 1e-3
+    off it are not (at λ = 1e3 their |D| falls to 1.4e-14 max |D|, 4 times the floor)."""
     snake = numeric_swimmer("low_re", drag_model="kinematic_snake", link_ratio=ratio)
     line = np.random.default_rng(4).uniform(-2, 2, 100)
     with pytest.raises(SingularShape, match=r"\(100 of 100 shapes\)"):
