@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from swimgeom.derivation.numeric import numeric_swimmer
-from swimgeom.model import analysis, estimates, gait, purcell, strokes
+from swimgeom.model import analysis, estimates, gait, optimal, purcell, strokes
 from swimgeom.model.coordinates import optimize
 from swimgeom.model.fields import Grid
 from swimgeom.model.formats import SWEEP_COLUMNS, read_coordinates
@@ -157,7 +157,7 @@ def test_sweep_rows_are_in_body_lengths(coords):
         assert three[k] == pytest.approx(one[k], rel=1e-7, abs=1e-12), k
 
 
-def test_the_sweep_files(models, coords, tmp_path):
+def test_the_sweep_files(models, coords, tmp_path, capsys):
     """The table holds each row exactly (shortest repr), the summary its settings, the sampled
     errors and the exact peak found between the samples."""
     table, summary = tmp_path / "sweep.csv", tmp_path / "summary.json"
@@ -165,6 +165,8 @@ def test_the_sweep_files(models, coords, tmp_path):
     rows = analysis.run_sweep(
         "low_re", {}, coords["low_re"], amplitudes, 1e-10, table, summary, models["low_re"], (3.5,)
     )
+    err = capsys.readouterr().err
+    assert "Purcell a=0.5 (1/6)" in err and "Purcell a=2.25 (6/6)" in err  # progress, counted
     with table.open() as f:
         read = list(csv.DictReader(f))
     assert list(read[0]) == list(SWEEP_COLUMNS) and len(read) == len(amplitudes)
@@ -181,3 +183,27 @@ def test_the_sweep_files(models, coords, tmp_path):
     )
     assert 2.0 < s["sign_reversal_amplitude"] < 2.25
     assert abs(s["dx_at_sign_reversal"]) < 1e-12
+
+
+@pytest.mark.slow  # three stroke optimizations: 10–40 s
+def test_optimal_strokes_run_each_plan(models, coords, tmp_path, capsys):
+    """The most efficient stroke of the order asked for inside the grid, the best ellipse (order
+    1), and the largest displacement within the joint limit; the file is the record returned."""
+    n, oc, out = models["low_re"], coords["low_re"], tmp_path / "optimal.json"
+    r = analysis.run_optimal_strokes("low_re", {}, oc, 2, 1.0, 1e-8, out, n)
+    assert json.loads(out.read_text()) == json.loads(json.dumps(r))
+    assert (r["regime"], r["parameters"], r["order"], r["joint_limit"]) == ("low_re", {}, 2, 1.0)
+    assert r["c_tow"] == optimal.towing_coefficient(n)
+    objectives = r["objectives"]
+    orders = {k: len(v["coefficients"]["cos"]) for k, v in objectives.items()}
+    assert orders == {"efficiency": 2, "max_displacement": 2, "best_ellipse": 1}
+    reach = {k: np.abs(np.array(v["samples"])).max() for k, v in objectives.items()}
+    assert reach["max_displacement"] <= 1.0 + 1e-9
+    assert 1.0 < reach["efficiency"] <= 0.999 * np.pi and reach["best_ellipse"] <= 0.999 * np.pi
+    for v in objectives.values():
+        est = v["estimate"]
+        assert est["efficiency"] == pytest.approx(est["dx"] / est["pathlength"], rel=1e-14)
+        assert v["efficiency"] == pytest.approx(v["distance"] / v["pathlength"], rel=1e-14)
+    assert set(r["comparison"]) == {"best_circle", "best_purcell_square"}
+    err = capsys.readouterr().err
+    assert "height-function table" in err and err.count("evaluations/s") == 3
