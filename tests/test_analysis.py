@@ -11,7 +11,7 @@ import pytest
 from swimgeom.derivation.numeric import numeric_swimmer
 from swimgeom.model import analysis, estimates, gait, optimal, purcell, strokes
 from swimgeom.model.coordinates import optimize
-from swimgeom.model.fields import Grid
+from swimgeom.model.fields import Grid, original
 from swimgeom.model.formats import SWEEP_COLUMNS, read_coordinates
 
 UNEQUAL = {"link_ratio": 2.0, "length": 3.0}  # outer links twice the middle one: L = 3/10
@@ -126,25 +126,30 @@ def test_shapes_are_the_links_end_to_end(unequal, tmp_path):
 @pytest.mark.parametrize("name", ["low_re", "high_re"])
 def test_a_sweep_row_against_independent_integrals(models, coords, name):
     """Δx by the Purcell edge quadrature, the BVIs by line integrals of the fields (original)
-    and by the optimized-frame quadrature; the cBVI by Stokes' theorem is the estimate of Δx."""
-    n, oc, a = models[name], coords[name], 0.7
+    and by the optimized-frame quadrature, the cBVIs by finer area rules. At a = 2 rad the
+    integrator's first pass is not accurate enough: the tolerance must reach it."""
+    n, oc, a = models[name], coords[name], 2.0
     row = analysis.purcell_row(n, oc, a, 1e-11, 1.0)
     assert set(row) == set(SWEEP_COLUMNS) and row["amplitude"] == a
     dx, _ = purcell.displacement(n, a, 1.0)
-    assert row["dx"] == pytest.approx(dx, rel=1e-9)
+    # to the tolerance asked for: the integrator's first pass is off by 8e-10 (low Re) and
+    # 1e-9 (high Re) at this amplitude
+    assert abs(row["dx"] - dx) < 1e-10
     square = strokes.purcell_square(a)
     true = gait.integrate(gait.original_frame(n), square, tol=1e-12)
     assert [row["dy"], row["dtheta"]] == pytest.approx(true.displacement[1:], abs=1e-10)
     line = estimates.line_integral(lambda x, y: -n.connection(x, y), square, 256)
     assert row["bvi_x_original"] == pytest.approx(line[0], rel=1e-8)
-    assert row["bvi_x_optimized"] == pytest.approx(purcell.bvi(oc, n, a, 1.0)[0], rel=1e-8)
+    assert abs(row["bvi_x_optimized"] - purcell.bvi(oc, n, a, 1.0)[0]) < 1e-10
 
-    def total(x, y):
-        return oc.height_functions(n, x, y).total
-
-    area = estimates.area_integral(total, square, intervals=48, s_intervals=12)
-    assert row["cbvi_x_optimized"] == pytest.approx(area[0], rel=1e-9)
-    assert abs(row["cbvi_x_original"] - dx) < 0.2 * abs(dx)  # an estimate, to O(a³)
+    # the cBVIs: the default area rule against a finer one (in the optimized frame β's spline
+    # knots cut its panels: 4e-10 apart here)
+    for column, total in (
+        ("cbvi_x_original", lambda x, y: original(n, x, y).total),
+        ("cbvi_x_optimized", lambda x, y: oc.height_functions(n, x, y).total),
+    ):
+        area = estimates.area_integral(total, square, intervals=48, s_intervals=12)
+        assert row[column] == pytest.approx(area[0], rel=1e-6), column
 
 
 def test_sweep_rows_are_in_body_lengths(coords):

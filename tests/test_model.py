@@ -524,6 +524,7 @@ def summary_key(column):
         (1.5, 1.0, "Fourier order must be an integer ≥ 1, got 1.5"),
         (3, 0.0, r"joint limit 0.0 must be in \(0, 2\] \(the coordinate grid\)"),
         (3, 2.5, r"joint limit 2.5 must be in \(0, 2\]"),
+        (1, -0.5, r"joint limit -0.5 must be in \(0, 2\]"),  # order 1 is an order
     ],
 )
 def test_optimal_stroke_run_refuses_bad_settings_first(order, limit, message, tmp_path):
