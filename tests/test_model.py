@@ -532,3 +532,20 @@ def test_optimal_stroke_run_refuses_bad_settings_first(order, limit, message, tm
     with pytest.raises(ValueError, match=message):
         analysis.run_optimal_strokes("low_re", {}, coords, order, limit, 1e-8, tmp_path / "o")
     assert not list(tmp_path.iterdir())
+
+
+@pytest.mark.parametrize("order, limit", [(1, 2.0), (4, 1e-3)])
+def test_optimal_stroke_run_takes_the_edges_of_its_settings(order, limit, tmp_path):
+    """Order 1 and a joint limit of the grid's whole width are settings (the run gets past its
+    checks to the model: a stand-in that stops it there)."""
+
+    class Reached(Exception):
+        pass
+
+    class Model:
+        def __getattr__(self, name):
+            raise Reached(name)
+
+    coords = types.SimpleNamespace(grid=types.SimpleNamespace(half_width=2.0))
+    with pytest.raises(Reached):
+        analysis.run_optimal_strokes("low_re", {}, coords, order, limit, 1e-8, tmp_path, Model())
