@@ -534,10 +534,10 @@ def test_optimal_stroke_run_refuses_bad_settings_first(order, limit, message, tm
     assert not list(tmp_path.iterdir())
 
 
-@pytest.mark.parametrize("order, limit", [(1, 2.0), (4, 1e-3)])
+@pytest.mark.parametrize("order, limit", [(1, 2.0), (4, 1e-3), (2.0, 1.0)])
 def test_optimal_stroke_run_takes_the_edges_of_its_settings(order, limit, tmp_path):
-    """Order 1 and a joint limit of the grid's whole width are settings (the run gets past its
-    checks to the model: a stand-in that stops it there)."""
+    """Order 1 (or 2.0, a whole number) and a joint limit of the grid's whole width are settings
+    (the run gets past its checks to the model: a stand-in that stops it there)."""
 
     class Reached(Exception):
         pass
