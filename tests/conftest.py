@@ -5,6 +5,30 @@ import numpy as np
 import pytest
 
 
+def se2_matrix(x, y, t) -> np.ndarray:
+    """Homogeneous 3×3 matrix of the SE(2) element (x, y, θ)."""
+    return np.array([[np.cos(t), -np.sin(t), x], [np.sin(t), np.cos(t), y], [0, 0, 1]])
+
+
+def twist_matrix(v) -> np.ndarray:
+    """3×3 se(2) matrix of the twist (vx, vy, ω)."""
+    return np.array([[0, -v[2], v[0]], [v[2], 0, v[1]], [0, 0, 0]])
+
+
+def link_centres(a1, a2, L, lam) -> np.ndarray:
+    """(x, y, θ) of the tail, middle and head link centres of the three-link swimmer in the
+    middle link's frame, by hand: the head at +α2 a half-length λL beyond the front joint
+    (L, 0), the tail at −α1 behind the back joint (−L, 0). Shape (3 links, 3, ...)."""
+    zero = 0 * np.asarray(a1, float)
+    return np.array(
+        [
+            [-L - lam * L * np.cos(a1), lam * L * np.sin(a1), -a1 + zero],
+            [zero, zero, zero],
+            [L + lam * L * np.cos(a2), lam * L * np.sin(a2), a2 + zero],
+        ]
+    )
+
+
 def require(tool: str) -> str:
     """A tool the test needs: in CI its absence is a failure (.ci/run installs it), else a skip."""
     path = shutil.which(tool)

@@ -7,6 +7,7 @@ import json
 
 import numpy as np
 import pytest
+from conftest import link_centres
 
 from swimgeom.derivation.numeric import numeric_swimmer
 from swimgeom.model import analysis, estimates, gait, optimal, purcell, strokes
@@ -27,17 +28,6 @@ def coords(models):
     return {name: optimize(models[name], Grid(15)) for name in ("low_re", "high_re")}
 
 
-def centres(a1, a2, L, lam):
-    """(x, y, θ) of the tail, middle and head link centres by hand."""
-    return np.array(
-        [
-            [-L - lam * L * np.cos(a1), lam * L * np.sin(a1), -a1],
-            [0 * a1, 0 * a1, 0 * a1],
-            [L + lam * L * np.cos(a2), lam * L * np.sin(a2), a2],
-        ]
-    )
-
-
 def test_swimmer_length_is_the_resolved_length():
     assert analysis.swimmer_length("low_re", {}) == 1.0
     assert analysis.swimmer_length("high_re", {"length": "2.5"}) == 2.5
@@ -55,7 +45,7 @@ def test_optimize_writes_the_frame_and_its_comparison(unequal, tmp_path):
         np.testing.assert_array_equal(getattr(back, k), getattr(oc, k))
     f = np.load(out)
     a1, a2 = grid.mesh()
-    c = centres(a1, a2, 0.3, 2.0)
+    c = link_centres(a1, a2, 0.3, 2.0)
     w = np.array([2, 1, 2]) / 5
     com = np.einsum("i,ik...->...k", w, c[:, :2])
     mean = np.einsum("i,i...->...", w, c[:, 2])
@@ -112,7 +102,7 @@ def test_shapes_are_the_links_end_to_end(unequal, tmp_path):
         head = [[L, 0], [L + 2 * lam * L * np.cos(a2), 2 * lam * L * np.sin(a2)]]
         want = np.array([tail, [[-L, 0], [L, 0]], head])
         np.testing.assert_allclose(item["original"]["links"], want, atol=1e-14)
-        c = centres(a1, a2, L, lam)
+        c = link_centres(a1, a2, L, lam)
         np.testing.assert_allclose(item["original"]["com"], c[:, :2].mean(axis=0), atol=1e-14)
         assert item["original"]["mean_angle"] == pytest.approx((a2 - a1) / 3, abs=1e-15)
         h = oc.frame(a1, a2)[0]

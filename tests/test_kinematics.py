@@ -5,6 +5,7 @@ velocities taken by finite differences of the world poses."""
 import numpy as np
 import pytest
 import sympy as sp
+from conftest import se2_matrix, twist_matrix
 from scipy.linalg import expm
 
 from swimgeom.derivation import kinematics as kin
@@ -34,14 +35,6 @@ def centres(half, phi, base):
     return out
 
 
-def matrix(x, y, t):
-    return np.array([[np.cos(t), -np.sin(t), x], [np.sin(t), np.cos(t), y], [0, 0, 1]])
-
-
-def twist_matrix(v):
-    return np.array([[0, -v[2], v[0]], [v[2], 0, v[1]], [0, 0, 0]])
-
-
 @pytest.mark.parametrize("half,base", CHAINS)
 def test_chain_poses_angles_and_jacobians_match_numeric_kinematics(half, base):
     rng = np.random.default_rng(len(half) * 10 + base)
@@ -55,14 +48,16 @@ def test_chain_poses_angles_and_jacobians_match_numeric_kinematics(half, base):
         want = centres(half, phi, base)
         for i, (g, a) in enumerate(zip(poses, angles, strict=True)):
             got = np.array(g.evalf(subs=at), dtype=float)
-            np.testing.assert_allclose(got, matrix(*want[i]), atol=1e-13)
+            np.testing.assert_allclose(got, se2_matrix(*want[i]), atol=1e-13)
             assert abs(float(a.subs(at)) - want[i, 2]) < 1e-13
         # a link's body velocity when the base moves with ξ and the joints with ṙ
         xi, rdot, h = rng.normal(size=3), rng.normal(size=len(phi)), 1e-5
         for i, jac in enumerate(jacobians):
 
             def world(t, i=i, xi=xi, phi=phi, rdot=rdot):
-                return expm(t * twist_matrix(xi)) @ matrix(*centres(half, phi + t * rdot, base)[i])
+                return expm(t * twist_matrix(xi)) @ se2_matrix(
+                    *centres(half, phi + t * rdot, base)[i]
+                )
 
             gdot = (world(h) - world(-h)) / (2 * h)
             body = np.linalg.solve(world(0.0), gdot)
@@ -81,7 +76,7 @@ def test_poses_of_a_longer_chain_with_the_head_as_base():
     want = centres([float(h) for h in half], phi, 3)
     for g, w in zip(poses, want, strict=True):
         got = np.array(g.evalf(subs=dict(zip(phi_s, phi, strict=True))), dtype=float)
-        np.testing.assert_allclose(got, matrix(*w), atol=1e-13)
+        np.testing.assert_allclose(got, se2_matrix(*w), atol=1e-13)
 
 
 def test_se2_inverse_is_the_inverse():

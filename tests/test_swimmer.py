@@ -9,6 +9,7 @@ import json
 import numpy as np
 import pytest
 import sympy as sp
+from conftest import link_centres, se2_matrix, twist_matrix
 from scipy.linalg import expm
 
 from swimgeom.derivation import serial, swimmer
@@ -41,29 +42,15 @@ def test_exact_numbers():
     assert exact(third) is third
 
 
-def _se2(x, y, t):
-    return np.array([[np.cos(t), -np.sin(t), x], [np.sin(t), np.cos(t), y], [0, 0, 1]])
-
-
-def _centres(L, lam, a1, a2):
-    """(x, y, θ) of the tail, middle and head link centres in the middle link's frame."""
-    return [
-        (-L - lam * L * np.cos(a1), lam * L * np.sin(a1), -a1),
-        (0.0, 0.0, 0.0),
-        (L + lam * L * np.cos(a2), lam * L * np.sin(a2), a2),
-    ]
-
-
 def _world(t, i, L, lam, shape, rdot, twist):
     """Link i's world pose at time t: the body moving with twist, the joints with rdot."""
-    centre = _centres(L, lam, shape[0] + t * rdot[0], shape[1] + t * rdot[1])[i]
-    return expm(t * twist) @ _se2(*centre)
+    centre = link_centres(shape[0] + t * rdot[0], shape[1] + t * rdot[1], L, lam)[i]
+    return expm(t * twist) @ se2_matrix(*centre)
 
 
 def test_three_link_chain_against_numeric_kinematics():
-    """Link centres: the head at +α2 a half-length λL beyond the front joint (L, 0), the tail
-    at −α1 behind the back joint (−L, 0); each link's body velocity for a body twist ξ and joint
-    rates ṙ, by central differences of its world pose exp(tξ) g_i(r + tṙ)."""
+    """Link centres by hand (conftest.link_centres), and each link's body velocity for a body
+    twist ξ and joint rates ṙ, by central differences of its world pose exp(tξ) g_i(r + tṙ)."""
     poses, jacobians = swimmer.three_link_chain()
     assert len(poses) == len(jacobians) == 3
     rng = np.random.default_rng(3)
@@ -72,12 +59,12 @@ def test_three_link_chain_against_numeric_kinematics():
         a1, a2 = rng.uniform(-1.4, 1.4, 2)
         at = {A1: a1, A2: a2, LOW["L"]: L, LOW["lamda"]: lam}
         xi, rdot = rng.normal(size=3), rng.normal(size=2)
-        twist = np.array([[0, -xi[2], xi[0]], [xi[2], 0, xi[1]], [0, 0, 0]])
+        twist = twist_matrix(xi)
 
         for i, (pose, jac) in enumerate(zip(poses, jacobians, strict=True)):
             assert pose.shape == (3, 1) and jac.shape == (3, 5)
             got = np.array(pose.evalf(subs=at), float).ravel()
-            np.testing.assert_allclose(got, _centres(L, lam, a1, a2)[i], atol=1e-14)
+            np.testing.assert_allclose(got, link_centres(a1, a2, L, lam)[i], atol=1e-14)
             g = [_world(t, i, L, lam, (a1, a2), rdot, twist) for t in (0.0, h, -h)]
             body = np.linalg.inv(g[0]) @ (g[1] - g[2]) / (2 * h)
             got = np.array(jac.evalf(subs=at), float) @ np.concatenate([xi, rdot])
