@@ -202,3 +202,21 @@ def test_optimal_strokes_run_each_plan(models, coords, tmp_path, capsys):
     assert set(r["comparison"]) == {"best_circle", "best_purcell_square"}
     err = capsys.readouterr().err
     assert "height-function table" in err and err.count("evaluations/s") == 3
+
+
+def test_steps_use_the_model_they_are_given(unequal, tmp_path):
+    """A model passed in (a tabulated coupled one, say) is the one used, not the closed form
+    the parameters name: here the parameters say equal links and the model has unequal ones."""
+    grid = Grid(9, 2.0)
+    oc = analysis.run_optimize("low_re", {}, grid, tmp_path / "c.npz", unequal)
+    np.testing.assert_array_equal(oc.beta_theta, optimize(unequal, grid).beta_theta)
+    analysis.run_fields("low_re", {}, oc, 5, tmp_path / "f.npz", unequal)
+    a1, a2 = Grid(5, 2.0).mesh()
+    fields = np.load(tmp_path / "f.npz")["fields_original"]
+    np.testing.assert_allclose(fields, -unequal.connection(a1, a2), rtol=1e-13, atol=1e-15)
+    analysis.run_shapes("low_re", {}, oc, [(0.4, -0.9)], tmp_path / "s.json", unequal)
+    com = json.loads((tmp_path / "s.json").read_text())["shapes"][0]["original"]["com"]
+    np.testing.assert_allclose(com, link_centres(0.4, -0.9, 0.3, 2.0)[:, :2].mean(axis=0))
+    table, summary = tmp_path / "sweep.csv", tmp_path / "summary.json"
+    rows = analysis.run_sweep("low_re", {}, oc, [0.5], 1e-10, table, summary, unequal)
+    assert abs(rows[0]["dx"] - purcell.displacement(unequal, 0.5, 1.0)[0]) < 1e-10
