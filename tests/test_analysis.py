@@ -160,8 +160,9 @@ def test_the_sweep_files(models, coords, tmp_path, capsys):
     rows = analysis.run_sweep(
         "low_re", {}, coords["low_re"], amplitudes, 1e-10, table, summary, models["low_re"], (3.5,)
     )
-    err = capsys.readouterr().err
-    assert "Purcell a=0.5 (1/6)" in err and "Purcell a=2.25 (6/6)" in err  # progress, counted
+    err = capsys.readouterr().err  # progress, counted, with each row's own Δx
+    assert f"Purcell a=0.5 (1/6) dx={rows[0]['dx']:+.6f}" in err
+    assert f"Purcell a=2.25 (6/6) dx={rows[-1]['dx']:+.6f}" in err
     with table.open() as f:
         read = list(csv.DictReader(f))
     assert list(read[0]) == list(SWEEP_COLUMNS) and len(read) == len(amplitudes)
