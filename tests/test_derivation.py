@@ -374,22 +374,6 @@ def test_generated_numpy_for_a_regime_named_at_run_time():
     assert "def body_inertia(" not in generate_numpy(derive("low_re"))
 
 
-def test_numeric_misuse_is_named():
-    from swimgeom.derivation.numeric import NumericSwimmer, evaluator_source, numeric_swimmer
-
-    low = numeric_swimmer("low_re")
-    with pytest.raises(ValueError, match="body_inertia is a high-Re quantity"):
-        low.body_inertia()
-    for bad in (np.nan, np.inf, [0.1, -np.inf]):
-        with pytest.raises(ValueError, match="must be finite"):
-            low.connection(bad, 0.2)
-        with pytest.raises(ValueError, match="must be finite"):
-            low.geometry(0.2, bad)
-    source = evaluator_source("low_re", {"drag_model": "rft"})
-    with pytest.raises(ValueError, match="generated code is for .*low_re.*, not high_re"):
-        NumericSwimmer("high_re", source, low.values)
-
-
 def test_structural_options_are_checked():
     d = derive("low_re")
     with pytest.raises(ParameterError, match=r"drag_model='kinematic_snake' needs its own deriv"):

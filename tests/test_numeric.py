@@ -14,6 +14,9 @@ from swimgeom.derivation.numeric import (
     numeric_swimmer,
 )
 
+#: a 2×3 array of α1 against α2 of 3, broadcast together (two rows of three shapes)
+A1 = np.array([[0.1, -0.4, 0.9], [1.2, 0.0, -1.0]])
+A2 = np.array([0.3, 0.2, -0.6])
 MODELS = [("low_re", {}), ("low_re", {"drag_ratio": 5, "length": 3}), ("high_re", {})]
 
 
@@ -38,8 +41,7 @@ def test_body_velocity_balances_the_fluid(regime, params):
 def test_body_velocity_broadcasts():
     """Shapes and joint rates broadcast together; ξ is linear in ṙ."""
     s = numeric_swimmer("low_re")
-    a1 = np.array([[0.1, -0.4, 0.9], [1.2, 0.0, -1.0]])
-    a2 = np.array([0.3, 0.2, -0.6])
+    a1, a2 = A1, A2
     rates = np.array([[1.0], [-2.0]])  # one per row of a1, broadcast along it
     xi = s.body_velocity(a1, a2, rates, 0.5)
     assert xi.shape == (2, 3, 3)
@@ -103,8 +105,7 @@ def test_positive_definite_models_are_never_refused(regime):
 def test_every_array_broadcasts_over_any_shape_of_shapes(regime):
     """Scalars, 1-D and 2-D arrays of shapes give the arrays of each shape, stacked in front."""
     s = numeric_swimmer(regime)
-    a1 = np.array([[0.1, -0.4, 0.9], [1.2, 0.0, -1.0]])
-    a2 = np.array([0.3, 0.2, -0.6])
+    a1, a2 = A1, A2
     arrays = {
         "connection": (3, 2),
         "link_poses": (3, 3),
@@ -141,7 +142,17 @@ def test_regimes_named_at_run_time():
     )
 
 
-def test_generated_code_of_the_other_regime_is_refused():
+def test_misuse_is_named():
+    """Non-finite shapes, a high-Re quantity asked of a low-Re model, and generated code of the
+    other regime (both ways) are refused by name."""
+    low = numeric_swimmer("low_re")
+    with pytest.raises(ValueError, match="body_inertia is a high-Re quantity"):
+        low.body_inertia()
+    for bad in (np.nan, np.inf, [0.1, -np.inf]):
+        with pytest.raises(ValueError, match="must be finite"):
+            low.connection(bad, 0.2)
+        with pytest.raises(ValueError, match="must be finite"):
+            low.geometry(0.2, bad)
     for regime, other, variant in (
         ("low_re", "high_re", {"added_mass": "paper"}),
         ("high_re", "low_re", {"drag_model": "rft"}),
