@@ -279,7 +279,7 @@ def run_optimal_strokes(
     objectives = {}
     for name, (k, kind, bound) in plans.items():
         objective = optimal.StrokeObjective(numeric, table, k)
-        run = optimal.optimize_stroke(objective, kind, bound, scale=min(1.0, bound / 1.5))
+        run = optimal.optimize_stroke(objective, kind, bound)
         dx, s, _, _ = objective.evaluate(run["coefficients"].ravel())
         est = {"dx": float(dx), "pathlength": float(s), "efficiency": float(dx / s)}
         objectives[name] = optimal.describe(

@@ -179,11 +179,14 @@ def optimize_stroke(
     objective: StrokeObjective,
     kind: str,
     bound: float,
-    scale: float,
+    scale: float | None = None,
     max_iter: int = 200,
 ) -> dict:
     """Best stroke over all starts (each shape enclosed at most once). kind: 'efficiency' (max
     Δx/S) or 'displacement' (max Δx, starts also from the height function's sign regions).
+    ``scale`` sizes the starts (:func:`starts`, rad), by default min(1, bound/1.5). The
+    workflow's plans find the same optima in both regimes from any scale in [0.14, 1]
+    (efficiency) or [0, 1] (displacement, which also starts from the sign regions).
     ``candidates`` lists every distinct feasible local optimum found, best first."""
     if kind not in ("efficiency", "displacement"):
         raise ValueError(f"objective kind must be 'efficiency' or 'displacement', got {kind!r}")
@@ -216,7 +219,7 @@ def optimize_stroke(
 
     found: dict[float, np.ndarray] = {}  # objective value (rounded: duplicates) → coefficients
     iterations = 0
-    initial = starts(objective.order, scale)
+    initial = starts(objective.order, min(1.0, bound / 1.5) if scale is None else scale)
     if kind == "displacement":
         initial += region_starts(objective.table, bound, objective.order)
     for p0 in initial:

@@ -122,7 +122,7 @@ def evaluate(regime: str, params: dict, groups, settings: dict, progress=progres
     for group in strokes:
         kind, bound = plans[group]
         objective = optimal.StrokeObjective(numeric, table, settings["stroke_order"])
-        run = optimal.optimize_stroke(objective, kind, bound, min(1.0, bound / 1.5))
+        run = optimal.optimize_stroke(objective, kind, bound)
         ranked = run["candidates"][: RERANKED if kind == "displacement" else 1]
         evaluated = [
             optimal.exact_evaluation(numeric, coords, optimal.to_stroke(c), tol * length)

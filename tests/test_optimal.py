@@ -100,6 +100,23 @@ def test_time_reversal_and_symmetry(low_re):
     )
 
 
+@pytest.mark.slow  # six searches, three of them for the largest displacement: 20–30 s
+def test_the_optimum_does_not_depend_on_the_starts_size(low_re):
+    """The starts' scale only seeds the search: from the default (min(1, bound/1.5)) and
+    smaller ones, both kinds of search find the same best stroke. The displacement search also
+    starts from the height function's sign regions, so even starts of size 0 do."""
+    _, _, objective, run = low_re
+    for scale in (None, 0.5, 0.15):
+        again = optimal.optimize_stroke(objective, "efficiency", np.pi, scale)
+        assert again["estimate"] == pytest.approx(run["estimate"], rel=1e-9)
+    best = [
+        optimal.optimize_stroke(objective, "displacement", 1.5, s)["estimate"]
+        for s in (None, 0.5, 0.0)
+    ]
+    assert best == pytest.approx([best[0]] * 3, rel=1e-9)
+    assert best[0] > 0
+
+
 def test_joint_limits_are_respected(models):
     n = models["low_re"]
     coords = optimize(n, Grid(31))
