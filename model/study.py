@@ -282,7 +282,7 @@ def _optima(records: list[dict], varied: list[str], along: str, quantities) -> l
             y = [r["quantities"][q] for r in members]
             values = [np.nan if v is None else v for v in y]
             found = optimum(x, values)
-            at_default = next((v for xi, v in zip(x, values, strict=True) if xi == default), None)
+            at_default = next((v for xi, v in zip(x, y, strict=True) if xi == default), None)
             i = int(np.nanargmax(values)) if not np.all(np.isnan(values)) else None
             best = found["max"] if found else (None if i is None else values[i])
             rows.append(

@@ -68,12 +68,22 @@ def test_point_names_do_not_move_when_points_are_added(tmp_path):
     )
 
 
+LAMBDAS = [0.5, 0.8, 1.0, 1.5, 2.0, 3.0]
+
+
+def _skewed_peak(x, top):
+    """A smooth peak at x = top in log x, skewed so that a parabola through three samples is
+    not exact."""
+    u = np.log(np.asarray(x) / top)
+    return np.exp(-(u**2)) * (1 + 0.2 * u)
+
+
 def test_optimum_of_a_known_curve():
     """A smooth peak sampled as the default study samples λ: the vertex lands within the
     accuracy it reports, and that accuracy is below 1 %."""
     x = np.array([0.25, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1, 1.2, 1.4, 1.7, 2, 2.5, 3])
     u, top = np.log(x), np.log(1.37)
-    y = np.exp(-((u - top) ** 2)) * (1 + 0.2 * (u - top))  # skewed: the parabola is not exact
+    y = _skewed_peak(x, 1.37)
     true = np.exp(top + (np.sqrt(1 + 2 * 0.2**2) - 1) / (2 * 0.2))  # root of the derivative
     found = study.optimum(x, y)
     assert abs(found["argmax"] / true - 1) <= 2 * found["relative_accuracy"]
@@ -145,6 +155,113 @@ def test_a_decoupled_point_builds_its_own_table():
     got = study.evaluate("low_re", params, ["purcell"], settings, lambda m: None)["quantities"]
     assert abs(got["purcell_peak_dx"] - 0.0442) < 2e-4
     assert abs(got["purcell_peak_amplitude"] - 1.400) < 5e-3
+
+
+def _known_points(tmp_path: Path, timing: float) -> list[Path]:
+    """Point files of a 6 × 2 study (link_ratio × drag_ratio) whose quantities are known
+    curves, given out of order: at drag ratio 2, a skewed Purcell peak at λ = 1.37, an
+    efficiency rising to the last sample and a displacement missing at the default λ = 1; at drag
+    ratio 5, a peak at λ = 0.9, an efficiency 0 at the default λ = 1 and no displacement."""
+    peak = _skewed_peak
+    quantities = {
+        2.0: lambda x: {
+            "purcell_peak_dx": peak(x, 1.37),
+            "efficient_stroke_d_over_s": x / 10,
+            "max_displacement_distance": None if x == 1.0 else 1 / (1 + (x - 0.8) ** 2),
+        },
+        5.0: lambda x: {
+            "purcell_peak_dx": peak(x, 0.9),
+            "efficient_stroke_d_over_s": peak(x, 1.2) - peak(1.0, 1.2),
+            "max_displacement_distance": None,
+        },
+    }
+    points = []
+    for k, (x, r) in enumerate([(x, r) for x in LAMBDAS[::-1] for r in (5.0, 2.0)]):
+        q = {name: None for name in study.columns(study.QUANTITIES)} | quantities[r](x)
+        record = {
+            "regime": "low_re",
+            "parameters": {"link_ratio": x, "drag_ratio": r},
+            "point": {"link_ratio": x, "drag_ratio": r},
+            "varied": ["link_ratio", "drag_ratio"],
+            "settings": {"tolerance": 1e-10},
+            "quantity_groups": list(study.QUANTITIES),
+            "quantities": q,
+            "timing": {"purcell_samples": timing * (k + 1)},
+        }
+        points.append(tmp_path / f"p{k}.json")
+        points[-1].write_text(json.dumps(record))
+    return points
+
+
+def test_table_and_optima_of_known_points(tmp_path):
+    """The table lists the points as given, and the sidecar finds each quantity's optimum
+    along λ for each drag ratio: a bracketed peak is study.optimum's vertex, a peak at an end
+    or a missing value is the largest sample, and the gain over the default λ = 1 is
+    reported where the value there is known and not zero. Timings do not reach the table."""
+    points = _known_points(tmp_path, 1.0)
+    table, meta = tmp_path / "t.csv", tmp_path / "t.json"
+    study.run_table(points, "link_ratio", table, meta)
+    rows = table.read_text().splitlines()
+    names = list(study.columns(study.QUANTITIES))
+    assert rows[0].split(",") == ["link_ratio", "drag_ratio", *names]
+    assert len(rows) == 13 and rows[1].startswith("3.0,5.0,")
+    assert rows[2].split(",")[:3] == [
+        "3.0",
+        "2.0",
+        repr(float(_skewed_peak(3.0, 1.37))),
+    ]
+    assert (
+        rows[8].endswith(",0.1,,")
+        and rows[8].split(",")[names.index("purcell_peak_amplitude") + 2] == ""
+    )
+
+    side = json.loads(meta.read_text())
+    assert (side["regime"], side["settings"], side["optimum_along"]) == (
+        "low_re",
+        {"tolerance": 1e-10},
+        "link_ratio",
+    )
+    assert side["columns"]["link_ratio"] == {"unit": "1", "description": "parameter"}
+    assert side["columns"]["max_displacement_distance"]["unit"] == "L"
+    lam = np.array(LAMBDAS)
+    found = {(o["drag_ratio"], o["quantity"]): o for o in side["optima"]}
+    assert [(o["drag_ratio"], o["quantity"]) for o in side["optima"]] == [
+        (r, q) for r in (5.0, 2.0) for q in study.OPTIMIZED
+    ]
+    for r, top in ((2.0, 1.37), (5.0, 0.9)):
+        o = found[(r, "purcell_peak_dx")]
+        curve = _skewed_peak(lam, top)
+        exact = study.optimum(lam, curve)
+        assert o["argmax"] == pytest.approx(exact["argmax"], rel=1e-12)
+        assert o["max"] == pytest.approx(exact["max"], rel=1e-12)
+        assert o["relative_accuracy"] == pytest.approx(exact["relative_accuracy"], rel=1e-12)
+        assert o["sampled_argmax"] == lam[np.argmax(curve)] and o["at_default"] == curve[2]
+        assert o["gain_over_default"] == pytest.approx(exact["max"] / curve[2] - 1, rel=1e-12)
+    rising = found[(2.0, "efficient_stroke_d_over_s")]
+    assert (rising["argmax"], rising["relative_accuracy"]) == (None, None)
+    assert (rising["sampled_argmax"], rising["max"], rising["at_default"]) == (
+        3.0,
+        0.3,
+        0.1,
+    )
+    assert rising["gain_over_default"] == pytest.approx(2.0, rel=1e-12)
+    gap = found[(2.0, "max_displacement_distance")]
+    assert (gap["argmax"], gap["sampled_argmax"], gap["max"]) == (None, 0.8, 1.0)
+    assert (gap["at_default"], gap["gain_over_default"]) == (None, None)
+    zero = found[(5.0, "efficient_stroke_d_over_s")]
+    assert zero["at_default"] == 0 and zero["gain_over_default"] is None and zero["argmax"] > 1
+    none = found[(5.0, "max_displacement_distance")]
+    assert [
+        none[k] for k in ("sampled_argmax", "argmax", "max", "at_default", "gain_over_default")
+    ] == [None] * 5
+
+    first = (table.read_bytes(), meta.read_bytes())
+    again = tmp_path / "again"
+    again.mkdir()
+    study.run_table(_known_points(again, 2.0), "link_ratio", table, meta)
+    assert (table.read_bytes(), meta.read_bytes()) == first
+    study.run_table(points, None, table, meta)
+    assert json.loads(meta.read_text())["optima"] == []
 
 
 def test_table_refuses_what_is_not_one_study(tmp_path):
