@@ -8,8 +8,10 @@ import numpy as np
 import pytest
 import yaml
 
-from swimgeom.model import purcell, study
+from swimgeom.model import optimal, purcell, study
 from swimgeom.model.connection import connection
+from swimgeom.model.coordinates import optimize
+from swimgeom.model.fields import Grid
 from swimgeom.workflow.config import ConfigError
 from swimgeom.workflow.studies import load, point_name
 
@@ -107,6 +109,51 @@ def test_a_point_against_independent_evaluations():
     assert abs(purcell.displacement(n, q["purcell_reversal_amplitude"], 1.0, 1e-12)[0]) < 1e-9
     assert 0 < q["max_displacement_distance"] and 0 < q["efficient_stroke_d_over_s"]
     assert set(got["timing"]) >= {"purcell_samples", "height_table", "efficient_stroke"}
+
+
+@pytest.mark.slow  # five small points: 20–40 s
+def test_a_point_in_body_lengths_and_inside_its_range():
+    """Lengths come out in body lengths: a swimmer twice as long has the same Purcell
+    quantities, stroke distances and BVI error, and d/S falls by 2^(3/2) (S, the metric path
+    length, scales as L^(3/2)). The sweep reaches the shape range's edge (2.5 rad, where it
+    brackets the reversal at 2.05); the BVI error is the optimized frame's at 1 rad; the best
+    stroke beats the best circle; the joint limit binds the displacement, capped at the range."""
+    settings = {
+        "optimization_points": 9,
+        "half_width": 2.5,
+        "amplitudes": "0.5:2.5:0.5",
+        "tolerance": 1e-8,
+        "stroke_order": 1,
+        "joint_limit": 1.0,
+        "height_points": 21,
+    }
+    params = {"link_ratio": 1.4, "drag_ratio": 3.0}
+
+    def quantities(groups=tuple(study.QUANTITIES), **changes):
+        point = {**params, **changes.pop("params", {})}
+        return study.evaluate("low_re", point, groups, {**settings, **changes}, lambda m: None)[
+            "quantities"
+        ]
+
+    one, two = quantities(), quantities(params={"length": 2.0})
+    for name, value in one.items():
+        scale = 2**-1.5 if name == "efficient_stroke_d_over_s" else 1.0
+        assert two[name] == pytest.approx(scale * value, rel=1e-5), name
+    assert 2.0 < one["purcell_reversal_amplitude"] < 2.1
+
+    n = connection("low_re", params)
+    coords = optimize(n, Grid(9, 2.5))
+    exact = purcell.displacement(n, 1.0, 1.0, 1e-8)[0]
+    error = abs(purcell.bvi(coords, n, 1.0, 1.0, 1e-8)[0] / exact - 1)
+    assert one["bvi_error_at_1rad"] == pytest.approx(error, rel=1e-5)
+    circle = optimal.best_circle_and_square(n, coords, 1e-8, 2.4)["best_circle"]
+    assert one["efficient_stroke_d_over_s"] > circle["efficiency"]
+
+    reach = [
+        quantities(["max_displacement_stroke"], joint_limit=b)["max_displacement_distance"]
+        for b in (2.5, 3.0)
+    ]
+    assert reach[0] == reach[1] > 1.2 * one["max_displacement_distance"]
 
 
 def _point(tmp_path: Path, link_ratio: float) -> Path:
