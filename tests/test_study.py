@@ -309,6 +309,10 @@ def test_table_and_optima_of_known_points(tmp_path):
     assert (table.read_bytes(), meta.read_bytes()) == first
     study.run_table(points, None, table, meta)
     assert json.loads(meta.read_text())["optima"] == []
+    off_default = [p for p in points if json.loads(p.read_text())["point"]["link_ratio"] != 1.0]
+    study.run_table(off_default, "link_ratio", table, meta)
+    optima = json.loads(meta.read_text())["optima"]
+    assert {(o["at_default"], o["gain_over_default"]) for o in optima} == {(None, None)}
 
 
 def test_table_refuses_what_is_not_one_study(tmp_path):
@@ -355,6 +359,40 @@ def test_table_refuses_what_is_not_one_study(tmp_path):
         "rft",
     )
     assert study.cell(True) == "True"
+
+
+def test_optimum_is_the_parabolas_vertex_and_its_accuracy_the_cubics_distance():
+    """Worked by hand at each interior peak of six samples (both ends of the bracket, odd and
+    even indices): the vertex and height of the parabola through the peak and its neighbours,
+    and the largest relative distance of a four-sample cubic's maximum from that vertex
+    (solved from the cubic's derivative), to the finder's 2001-point search."""
+    u = np.log(LAMBDAS)
+    for top, peak in ((0.7, 1), (0.95, 2), (1.35, 3), (1.9, 4)):
+        y = _skewed_peak(LAMBDAS, top)
+        assert np.argmax(y) == peak
+        (u0, u1, u2), (y0, y1, y2) = u[peak - 1 : peak + 2], y[peak - 1 : peak + 2]
+        vertex = u1 - 0.5 * ((u1 - u0) ** 2 * (y1 - y2) - (u1 - u2) ** 2 * (y1 - y0)) / (
+            (u1 - u0) * (y1 - y2) - (u1 - u2) * (y1 - y0)
+        )
+        height = sum(  # Lagrange's form of the parabola, at the vertex
+            yk * np.prod([(vertex - uj) / (uk - uj) for uj in (u0, u1, u2) if uj != uk])
+            for uk, yk in ((u0, y0), (u1, y1), (u2, y2))
+        )
+        distances = []
+        for first in (peak - 2, peak - 1):
+            if first < 0 or first + 4 > len(u):
+                continue
+            coef = np.linalg.solve(np.vander(u[first : first + 4], 4), y[first : first + 4])
+            roots = np.roots(np.polyder(coef)).real
+            best = roots[np.polyval(np.polyder(coef, 2), roots) < 0][0]
+            assert u0 < best < u2
+            distances.append(abs(np.exp(best - vertex) - 1))
+        found = study.optimum(LAMBDAS, y)
+        assert found["argmax"] == pytest.approx(np.exp(vertex), rel=1e-12)
+        assert found["max"] == pytest.approx(height, rel=1e-12)
+        assert found["relative_accuracy"] == pytest.approx(max(distances), abs=(u2 - u0) / 2000)
+        assert len(distances) == (1 if peak in (1, 4) else 2)
+    assert study.optimum([1.0, 1.5, 2.0], [0.0, 1.0, 0.0]) is None  # bracketed, but 3 samples
 
 
 def test_optimum_needs_four_finite_samples():
