@@ -2,6 +2,7 @@
 quantities against independent evaluations, and the table's determinism."""
 
 import json
+import re
 from pathlib import Path
 
 import numpy as np
@@ -313,6 +314,42 @@ def test_table_and_optima_of_known_points(tmp_path):
     study.run_table(off_default, "link_ratio", table, meta)
     optima = json.loads(meta.read_text())["optima"]
     assert {(o["at_default"], o["gain_over_default"]) for o in optima} == {(None, None)}
+
+
+def test_a_point_file_is_its_record(monkeypatch, tmp_path, capsys):
+    """run_point writes what it returns: the regime, every parameter, the study's own values
+    and their names, the settings and groups, and the evaluation's quantities and timing; the
+    table step reads it back."""
+    calls = []
+    quantities = dict.fromkeys(study.columns(["purcell"])) | {"purcell_peak_dx": 0.25}
+
+    def evaluate(regime, params, groups, settings, progress):
+        calls.append((regime, params, groups, settings))
+        return {"quantities": quantities, "timing": {"purcell_samples": 1.5}}
+
+    monkeypatch.setattr(study, "evaluate", evaluate)
+    params, given = {"link_ratio": 2.0, "drag_ratio": 3.0}, {"link_ratio": 2}
+    out = tmp_path / "point.json"
+    record = study.run_point("low_re", params, given, ["purcell"], {"tolerance": 1e-9}, out)
+    assert calls == [("low_re", params, ["purcell"], {"tolerance": 1e-9})]
+    assert (
+        json.loads(out.read_text())
+        == record
+        == {
+            "regime": "low_re",
+            "parameters": params,
+            "point": given,
+            "varied": ["link_ratio"],
+            "settings": {"tolerance": 1e-9},
+            "quantity_groups": ["purcell"],
+            "quantities": quantities,
+            "timing": {"purcell_samples": 1.5},
+        }
+    )
+    err = capsys.readouterr().err
+    assert re.fullmatch(rf"\[swimgeom\] study point link_ratio=2.0 in \d\.\d\d s → {out}\n", err)
+    study.run_table([out], "link_ratio", tmp_path / "t.csv", tmp_path / "t.json")
+    assert (tmp_path / "t.csv").read_text().splitlines()[1].startswith("2.0,0.25,,")
 
 
 def test_table_refuses_what_is_not_one_study(tmp_path):
