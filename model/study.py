@@ -208,12 +208,21 @@ def run_point(regime: str, params: dict, given: dict, groups, settings: dict, ou
     return record
 
 
+#: what the table step reads of a point file (:func:`run_point` writes these and more)
+POINT_KEYS = frozenset({"regime", "point", "varied", "settings", "quantity_groups", "quantities"})
+
+
 def _read_point(path: Path) -> dict:
     try:
         record = json.loads(path.read_text())
     except (OSError, ValueError) as exc:
         raise ValueError(f"study point {path}: cannot be read ({exc})") from None
-    if not isinstance(record, dict) or not {"point", "varied", "quantities"} <= set(record):
+    if (
+        not isinstance(record, dict)
+        or not POINT_KEYS <= set(record)
+        or not all(isinstance(record[k], dict) for k in ("point", "settings", "quantities"))
+        or not all(isinstance(record[k], list) for k in ("varied", "quantity_groups"))
+    ):
         raise ValueError(f"study point {path}: not a point file of `swimgeom study-point`")
     return record
 
@@ -234,12 +243,14 @@ def run_table(points: list[Path], along: str | None, out: Path, meta_out: Path) 
     first = records[0]
     varied = first["varied"]
     groups = first["quantity_groups"]
+    quantities = columns(groups)
     for path, r in zip(points, records, strict=True):
         if r["varied"] != varied or r["quantity_groups"] != groups:
             raise ValueError(f"{path} is a point of another study (it varies {r['varied']})")
         if r["settings"] != first["settings"] or r["regime"] != first["regime"]:
             raise ValueError(f"{path} was computed with other settings than {points[0]}")
-    quantities = columns(groups)
+        if set(r["point"]) != set(varied) or not set(quantities) <= set(r["quantities"]):
+            raise ValueError(f"study point {path}: values missing for its study's columns")
     text = io.StringIO()
     w = csv.writer(text, lineterminator="\n")
     w.writerow([*varied, *quantities])

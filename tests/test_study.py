@@ -205,7 +205,7 @@ def test_a_decoupled_point_builds_its_own_table():
     assert abs(got["purcell_peak_amplitude"] - 1.400) < 5e-3
 
 
-def _known_points(tmp_path: Path, timing: float) -> list[Path]:
+def _known_points(tmp_path: Path, timing: float, groups=tuple(study.QUANTITIES)) -> list[Path]:
     """Point files of a 6 × 2 study (link_ratio × drag_ratio) whose quantities are known
     curves, given out of order: at drag ratio 2, a skewed Purcell peak at λ = 1.37, an
     efficiency rising to the last sample and a displacement missing at the default λ = 1; at drag
@@ -225,14 +225,15 @@ def _known_points(tmp_path: Path, timing: float) -> list[Path]:
     }
     points = []
     for k, (x, r) in enumerate([(x, r) for x in LAMBDAS[::-1] for r in (5.0, 2.0)]):
-        q = {name: None for name in study.columns(study.QUANTITIES)} | quantities[r](x)
+        q = {k: v for k, v in quantities[r](x).items() if k in study.columns(groups)}
+        q = dict.fromkeys(study.columns(groups)) | q
         record = {
             "regime": "low_re",
             "parameters": {"link_ratio": x, "drag_ratio": r},
             "point": {"link_ratio": x, "drag_ratio": r},
             "varied": ["link_ratio", "drag_ratio"],
             "settings": {"tolerance": 1e-10},
-            "quantity_groups": list(study.QUANTITIES),
+            "quantity_groups": list(groups),
             "quantities": q,
             "timing": {"purcell_samples": timing * (k + 1)},
         }
@@ -310,6 +311,16 @@ def test_table_and_optima_of_known_points(tmp_path):
     assert (table.read_bytes(), meta.read_bytes()) == first
     study.run_table(points, None, table, meta)
     assert json.loads(meta.read_text())["optima"] == []
+    study.run_table(points, "drag_ratio", table, meta)  # 2 samples along r: no optimum
+    optima = json.loads(meta.read_text())["optima"]
+    assert [(o["link_ratio"], o["quantity"]) for o in optima] == [
+        (x, q) for x in LAMBDAS[::-1] for q in study.OPTIMIZED
+    ]
+    assert {o["argmax"] for o in optima} == {None}
+    some = _known_points(tmp_path / "again", 1.0, ["purcell", "max_displacement_stroke"])
+    study.run_table(some, "link_ratio", table, meta)
+    optima = json.loads(meta.read_text())["optima"]
+    assert [o["quantity"] for o in optima] == ["purcell_peak_dx", "max_displacement_distance"] * 2
     off_default = [p for p in points if json.loads(p.read_text())["point"]["link_ratio"] != 1.0]
     study.run_table(off_default, "link_ratio", table, meta)
     optima = json.loads(meta.read_text())["optima"]
@@ -358,17 +369,17 @@ def test_table_refuses_what_is_not_one_study(tmp_path):
     table, meta = tmp_path / "t.csv", tmp_path / "t.json"
 
     def point(name, **changes):
-        record = {
+        record = {  # what the table step reads, and no more
             "point": {"link_ratio": 1.0},
             "varied": ["link_ratio"],
             "quantity_groups": ["purcell"],
-            "quantities": {},
+            "quantities": dict.fromkeys(study.columns(["purcell"]), 0.5),
             "settings": {"tolerance": 1e-9},
             "regime": "low_re",
             **changes,
         }
         path = tmp_path / name
-        path.write_text(json.dumps(record))
+        path.write_text(json.dumps({k: v for k, v in record.items() if v is not None}))
         return path
 
     good = point("good.json")
@@ -384,11 +395,26 @@ def test_table_refuses_what_is_not_one_study(tmp_path):
         ([good, point("tol.json", settings={"tolerance": 1e-8})], "with other settings than"),
         ([good, point("high.json", regime="high_re")], "with other settings than"),
         ([good, point("groups.json", quantity_groups=["strokes"])], "a point of another study"),
+        ([good, point("more.json", varied=["link_ratio", "x"])], "a point of another study"),
+        ([good, point("fewer.json", varied=["aspect_ratio"])], "a point of another study"),
+        ([good, point("empty.json", settings={})], "empty.json was computed .* than .*good.json"),
+        ([good, point("p.json", point={"drag_ratio": 1.0})], "p.json: values missing for its"),
+        ([point("q.json", quantities={"purcell_peak_dx": 1.0})], "q.json: values missing for"),
+        *[
+            ([point(f"no_{k}.json", **{k: None})], f"no_{k}.json: not a point file")
+            for k in sorted(study.POINT_KEYS)
+        ],
+        *[
+            ([point(f"{k}_is_text.json", **{k: "text"})], "_is_text.json: not a point file")
+            for k in sorted(study.POINT_KEYS - {"regime"})
+        ],
     ]
     for points, message in cases:
         with pytest.raises(ValueError, match=message):
             study.run_table(points, "link_ratio", table, meta)
     assert not table.exists() and not meta.exists()
+    study.run_table([good], "link_ratio", table, meta)  # those keys are enough
+    assert table.read_text().splitlines()[1] == "1.0" + ",0.5" * 5
     assert (study.cell(None), study.cell(2), study.cell(0.5), study.cell("rft")) == (
         "",
         "2.0",
