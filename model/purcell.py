@@ -185,8 +185,8 @@ def exact_summary(
     the sampled curves ``dx`` and ``bvi_opt`` at ``amplitudes`` (:func:`refine`). Keys (None
     where there is no bracket): peak_amplitude, peak_dx, sign_reversal_amplitude,
     dx_at_sign_reversal, and bvi_optimized_peak_amplitude, bvi_optimized_peak,
-    bvi_optimized_zero_amplitude, each amplitude with ``*_accuracy`` (rad);
-    ``exact_tolerance`` is the integration tolerance."""
+    bvi_optimized_zero_amplitude, bvi_optimized_at_zero, each amplitude with ``*_accuracy``
+    (rad); ``exact_tolerance`` is the integration tolerance."""
     curves = {
         "dx": (dx, lambda x, t: displacement(numeric, x, length, t)),
         "bvi": (bvi_opt, lambda x, t: bvi(coords, numeric, x, length, t)),
