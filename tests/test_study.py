@@ -397,6 +397,8 @@ def test_table_refuses_what_is_not_one_study(tmp_path):
         ([good, point("groups.json", quantity_groups=["strokes"])], "a point of another study"),
         ([good, point("more.json", varied=["link_ratio", "x"])], "a point of another study"),
         ([good, point("fewer.json", varied=["aspect_ratio"])], "a point of another study"),
+        ([good, point("first.json", quantity_groups=["efficient_stroke"])], "another study"),
+        ([point("high.json", regime="high_re"), good], "with other settings than"),
         ([good, point("empty.json", settings={})], "empty.json was computed .* than .*good.json"),
         ([good, point("p.json", point={"drag_ratio": 1.0})], "p.json: values missing for its"),
         ([point("q.json", quantities={"purcell_peak_dx": 1.0})], "q.json: values missing for"),
@@ -413,7 +415,8 @@ def test_table_refuses_what_is_not_one_study(tmp_path):
         with pytest.raises(ValueError, match=message):
             study.run_table(points, "link_ratio", table, meta)
     assert not table.exists() and not meta.exists()
-    study.run_table([good], "link_ratio", table, meta)  # those keys are enough
+    more = point("extra.json", quantities={**json.loads(good.read_text())["quantities"], "n": 1})
+    study.run_table([good, more], "link_ratio", table, meta)  # those keys are enough
     assert table.read_text().splitlines()[1] == "1.0" + ",0.5" * 5
     assert (study.cell(None), study.cell(2), study.cell(0.5), study.cell("rft")) == (
         "",
@@ -453,9 +456,12 @@ def test_optimum_is_the_parabolas_vertex_and_its_accuracy_the_cubics_distance():
         found = study.optimum(LAMBDAS, y)
         assert found["argmax"] == pytest.approx(np.exp(vertex), rel=1e-12)
         assert found["max"] == pytest.approx(height, rel=1e-12)
-        assert found["relative_accuracy"] == pytest.approx(max(distances), abs=(u2 - u0) / 2000)
+        grid = (u2 - u0) / 2000  # the finder's search spacing: it is off by half of it at most
+        assert found["relative_accuracy"] == pytest.approx(max(distances), abs=0.55 * grid)
         assert len(distances) == (1 if peak in (1, 4) else 2)
     assert study.optimum([1.0, 1.5, 2.0], [0.0, 1.0, 0.0]) is None  # bracketed, but 3 samples
+    assert study.optimum([1.0, 1.5, 2.0, 2.5], [0.0, 1.0, 0.0, -1.0])["argmax"] > 1.0
+    assert study.optimum(LAMBDAS, -u) is None  # the maximum at the first sample
 
 
 def test_optimum_needs_four_finite_samples():
