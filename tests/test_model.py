@@ -499,6 +499,7 @@ def test_summary_errors_are_over_the_amplitudes_up_to_the_limit():
         for a, dx, e in [(0.0, 0.0, 9.0), (0.5, 0.1, 0.01), (1.0, 0.3, -0.02), (1.5, 0.2, 0.5)]
     ]
     s = analysis.summarize(rows, accuracy_limit=1.0)
+    assert analysis.summarize(rows) == s  # by default to 1 rad, as the paper reports (§6.1)
     for k in analysis_columns():
         assert s[summary_key(k)] == pytest.approx(0.02)
     assert s["sampled_peak_amplitude"] == 1.0 and s["accuracy_amplitude_limit"] == 1.0
