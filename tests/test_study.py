@@ -3,6 +3,7 @@ quantities against independent evaluations, and the table's determinism."""
 
 import json
 import re
+import time
 from pathlib import Path
 
 import numpy as np
@@ -130,13 +131,16 @@ def test_a_point_in_body_lengths_and_inside_its_range():
     }
     params = {"link_ratio": 1.4, "drag_ratio": 3.0}
 
-    def quantities(groups=tuple(study.QUANTITIES), **changes):
+    def evaluate(groups=tuple(study.QUANTITIES), **changes):
         point = {**params, **changes.pop("params", {})}
-        return study.evaluate("low_re", point, groups, {**settings, **changes}, lambda m: None)[
-            "quantities"
-        ]
+        return study.evaluate("low_re", point, groups, {**settings, **changes}, lambda m: None)
 
-    one, two = quantities(), quantities(params={"length": 2.0})
+    t0 = time.perf_counter()
+    first = evaluate()
+    elapsed = time.perf_counter() - t0
+    laps = list(first["timing"].values())  # the parts, one after another: they add up
+    assert min(laps) > 0 and sum(laps) == pytest.approx(elapsed, rel=0.05)
+    one, two = first["quantities"], evaluate(params={"length": 2.0})["quantities"]
     for name, value in one.items():
         scale = 2**-1.5 if name == "efficient_stroke_d_over_s" else 1.0
         assert two[name] == pytest.approx(scale * value, rel=1e-5), name
@@ -151,7 +155,9 @@ def test_a_point_in_body_lengths_and_inside_its_range():
     assert one["efficient_stroke_d_over_s"] > circle["efficiency"]
 
     reach = [
-        quantities(["max_displacement_stroke"], joint_limit=b)["max_displacement_distance"]
+        evaluate(["max_displacement_stroke"], joint_limit=b)["quantities"][
+            "max_displacement_distance"
+        ]
         for b in (2.5, 3.0)
     ]
     assert reach[0] == reach[1] > 1.2 * one["max_displacement_distance"]
