@@ -185,7 +185,7 @@ def optimize_stroke(
     """Best stroke over all starts (each shape enclosed at most once). kind: 'efficiency' (max
     Δx/S) or 'displacement' (max Δx, starts also from the height function's sign regions).
     ``scale`` sizes the starts (:func:`starts`, rad), by default min(1, bound/1.5). The
-    workflow's plans find the same optima in both regimes from any scale in [0.14, 1]
+    workflow's plans find the same optima in both regimes from any scale in [0.14, 2]
     (efficiency) or [0, 1] (displacement, which also starts from the sign regions).
     ``candidates`` lists every distinct feasible local optimum found, best first."""
     if kind not in ("efficiency", "displacement"):
