@@ -163,6 +163,45 @@ def test_a_point_in_body_lengths_and_inside_its_range():
     assert reach[0] == reach[1] > 1.2 * one["max_displacement_distance"]
 
 
+def test_a_point_reranks_the_displacement_searchs_best_optima_exactly(monkeypatch):
+    """The estimate ranks the searches' optima; exact integration decides among the best
+    RERANKED of the displacement search (the best exact distance wins, also from the last of
+    them, not from beyond) and takes the efficiency search's best as it is. Exact integration
+    runs to the tolerance in body lengths; distances come back in body lengths."""
+    distance = [0.1, 0.3, 0.2, 0.25, 0.1, 0.5, 0.9, 0.1]  # by the estimate's rank
+    efficiency = [0.2, 0.4, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1]
+    assert study.RERANKED == 6
+    calls = []
+
+    def optimize_stroke(objective, kind, bound):
+        calls.append(kind)
+        return {"candidates": [np.array([[k, 0.0], [0.1, 0.0], [0.0, 0.1]]) for k in range(8)]}
+
+    def exact_evaluation(numeric, coords, stroke, tol):
+        assert tol == pytest.approx(1e-8 * 2.0, rel=1e-15)  # 1e-8 body lengths of length 2
+        k = int(stroke.mean[0])
+        return {"distance": distance[k], "efficiency": efficiency[k]}
+
+    monkeypatch.setattr(optimal, "optimize_stroke", optimize_stroke)
+    monkeypatch.setattr(optimal, "exact_evaluation", exact_evaluation)
+    settings = {
+        "optimization_points": 7,
+        "half_width": 2.5,
+        "tolerance": 1e-8,
+        "stroke_order": 1,
+        "joint_limit": 1.0,
+        "height_points": 11,
+    }
+    groups = ["efficient_stroke", "max_displacement_stroke"]
+    q = study.evaluate("low_re", {"length": 2.0}, groups, settings, lambda m: None)["quantities"]
+    assert calls == ["efficiency", "displacement"]
+    assert q == {
+        "efficient_stroke_d_over_s": 0.2 / 2.0,
+        "efficient_stroke_distance": 0.1 / 2.0,
+        "max_displacement_distance": 0.5 / 2.0,
+    }
+
+
 def _point(tmp_path: Path, link_ratio: float) -> Path:
     settings = {**load(CI_STUDY).settings, "optimization_points": 11, "height_points": 31}
     params = {"link_ratio": link_ratio, "drag_ratio": 2.0}
