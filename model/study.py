@@ -224,6 +224,13 @@ def _read_point(path: Path) -> dict:
         or not all(isinstance(record[k], list) for k in ("varied", "quantity_groups"))
     ):
         raise ValueError(f"study point {path}: not a point file of `swimgeom study-point`")
+    if set(record["point"]) != set(record["varied"]):
+        raise ValueError(
+            f"study point {path}: its values {sorted(record['point'])} are not those of the "
+            f"parameters it varies {record['varied']}"
+        )
+    if not set(columns(record["quantity_groups"])) <= set(record["quantities"]):
+        raise ValueError(f"study point {path}: values missing for its quantity groups' columns")
     return record
 
 
@@ -243,14 +250,12 @@ def run_table(points: list[Path], along: str | None, out: Path, meta_out: Path) 
     first = records[0]
     varied = first["varied"]
     groups = first["quantity_groups"]
-    quantities = columns(groups)
     for path, r in zip(points, records, strict=True):
         if r["varied"] != varied or r["quantity_groups"] != groups:
             raise ValueError(f"{path} is a point of another study (it varies {r['varied']})")
         if r["settings"] != first["settings"] or r["regime"] != first["regime"]:
             raise ValueError(f"{path} was computed with other settings than {points[0]}")
-        if set(r["point"]) != set(varied) or not set(quantities) <= set(r["quantities"]):
-            raise ValueError(f"study point {path}: values missing for its study's columns")
+    quantities = columns(groups)
     text = io.StringIO()
     w = csv.writer(text, lineterminator="\n")
     w.writerow([*varied, *quantities])

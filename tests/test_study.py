@@ -231,7 +231,7 @@ def test_table_is_deterministic_and_refuses_foreign_points(tmp_path):
     assert [o["quantity"] for o in optima] == ["purcell_peak_dx"]
     assert json.loads(meta.read_text())["columns"]["purcell_peak_dx"]["unit"] == "L"
     record = json.loads(points[0].read_text())
-    record["varied"] = ["drag_ratio"]
+    record["varied"], record["point"] = ["drag_ratio"], {"drag_ratio": 2.0}
     points[0].write_text(json.dumps(record))
     with pytest.raises(ValueError, match="is a point of another study"):
         study.run_table(points, "link_ratio", table, meta)
@@ -428,6 +428,7 @@ def test_table_refuses_what_is_not_one_study(tmp_path):
         return path
 
     good = point("good.json")
+    mine = dict.fromkeys(study.columns(["efficient_stroke"]), 0.5)  # a stroke study's values
     garbage = tmp_path / "garbage.json"
     garbage.write_text("{not json")
     listed = tmp_path / "list.json"
@@ -440,12 +441,24 @@ def test_table_refuses_what_is_not_one_study(tmp_path):
         ([good, point("tol.json", settings={"tolerance": 1e-8})], "with other settings than"),
         ([good, point("high.json", regime="high_re")], "with other settings than"),
         ([good, point("groups.json", quantity_groups=["strokes"])], "a point of another study"),
-        ([good, point("more.json", varied=["link_ratio", "x"])], "a point of another study"),
-        ([good, point("fewer.json", varied=["aspect_ratio"])], "a point of another study"),
-        ([good, point("first.json", quantity_groups=["efficient_stroke"])], "another study"),
+        (
+            [
+                good,
+                point("more.json", varied=["link_ratio", "x"], point={"link_ratio": 1.0, "x": 1.0}),
+            ],
+            "a point of another study",
+        ),
+        (
+            [good, point("fewer.json", varied=["aspect_ratio"], point={"aspect_ratio": 5.0})],
+            "a point of another study",
+        ),
+        (
+            [good, point("first.json", quantity_groups=["efficient_stroke"], quantities=mine)],
+            "another study",
+        ),
         ([point("high.json", regime="high_re"), good], "with other settings than"),
         ([good, point("empty.json", settings={})], "empty.json was computed .* than .*good.json"),
-        ([good, point("p.json", point={"drag_ratio": 1.0})], "p.json: values missing for its"),
+        ([good, point("p.json", point={"drag_ratio": 1.0})], r"p.json: its values \['drag"),
         ([point("q.json", quantities={"purcell_peak_dx": 1.0})], "q.json: values missing for"),
         *[
             ([point(f"no_{k}.json", **{k: None})], f"no_{k}.json: not a point file")
