@@ -166,15 +166,16 @@ def test_a_point_in_body_lengths_and_inside_its_range():
 def test_a_point_reranks_the_displacement_searchs_best_optima_exactly(monkeypatch):
     """The estimate ranks the searches' optima; exact integration decides among the best
     RERANKED of the displacement search (the best exact distance wins, also from the last of
-    them, not from beyond) and takes the efficiency search's best as it is. Exact integration
-    runs to the tolerance in body lengths; distances come back in body lengths."""
+    them, not from beyond) and takes the efficiency search's best as it is. The efficiency
+    search stays inside the grid, the displacement search inside the joint limit. Exact
+    integration runs to the tolerance in body lengths; distances come back in body lengths."""
     distance = [0.1, 0.3, 0.2, 0.25, 0.1, 0.5, 0.9, 0.1]  # by the estimate's rank
     efficiency = [0.2, 0.4, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1]
     assert study.RERANKED == 6
     calls = []
 
     def optimize_stroke(objective, kind, bound):
-        calls.append(kind)
+        calls.append((kind, bound))
         return {"candidates": [np.array([[k, 0.0], [0.1, 0.0], [0.0, 0.1]]) for k in range(8)]}
 
     def exact_evaluation(numeric, coords, stroke, tol):
@@ -194,7 +195,8 @@ def test_a_point_reranks_the_displacement_searchs_best_optima_exactly(monkeypatc
     }
     groups = ["efficient_stroke", "max_displacement_stroke"]
     q = study.evaluate("low_re", {"length": 2.0}, groups, settings, lambda m: None)["quantities"]
-    assert calls == ["efficiency", "displacement"]
+    (kind, inside), limit = calls[0], calls[1]  # strokes stay strictly inside the grid
+    assert kind == "efficiency" and 0.99 * 2.5 < inside < 2.5 and limit == ("displacement", 1.0)
     assert q == {
         "efficient_stroke_d_over_s": 0.2 / 2.0,
         "efficient_stroke_distance": 0.1 / 2.0,
