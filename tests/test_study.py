@@ -93,6 +93,7 @@ def test_optimum_of_a_known_curve():
     assert abs(found["argmax"] / true - 1) <= 2 * found["relative_accuracy"]
     assert found["relative_accuracy"] < 0.01
     assert study.optimum(x, np.exp(u)) is None  # maximum at the end: no bracket
+    assert study.optimum(x, -u) is None  # nor at the start
 
 
 @pytest.mark.slow  # a whole point: sweep, two stroke optimizations
@@ -257,23 +258,21 @@ def _known_points(tmp_path: Path, timing: float, groups=tuple(study.QUANTITIES))
     curves, given out of order: at drag ratio 2, a skewed Purcell peak at λ = 1.37, an
     efficiency rising to the last sample and a displacement missing at the default λ = 1; at drag
     ratio 5, a peak at λ = 0.9, an efficiency 0 at the default λ = 1 and no displacement."""
-    peak = _skewed_peak
     quantities = {
         2.0: lambda x: {
-            "purcell_peak_dx": peak(x, 1.37),
+            "purcell_peak_dx": _skewed_peak(x, 1.37),
             "efficient_stroke_d_over_s": x / 10,
             "max_displacement_distance": None if x == 1.0 else 1 / (1 + (x - 0.8) ** 2),
         },
         5.0: lambda x: {
-            "purcell_peak_dx": peak(x, 0.9),
-            "efficient_stroke_d_over_s": peak(x, 1.2) - peak(1.0, 1.2),
+            "purcell_peak_dx": _skewed_peak(x, 0.9),
+            "efficient_stroke_d_over_s": _skewed_peak(x, 1.2) - _skewed_peak(1.0, 1.2),
             "max_displacement_distance": None,
         },
     }
     points = []
     for k, (x, r) in enumerate([(x, r) for x in LAMBDAS[::-1] for r in (5.0, 2.0)]):
-        q = {k: v for k, v in quantities[r](x).items() if k in study.columns(groups)}
-        q = dict.fromkeys(study.columns(groups)) | q
+        q = {name: quantities[r](x).get(name) for name in study.columns(groups)}
         record = {
             "regime": "low_re",
             "parameters": {"link_ratio": x, "drag_ratio": r},
@@ -519,14 +518,12 @@ def test_optimum_is_the_parabolas_vertex_and_its_accuracy_the_cubics_distance():
         grid = (u2 - u0) / 2000  # the finder's search spacing: it is off by half of it at most
         assert found["relative_accuracy"] == pytest.approx(max(distances), abs=0.55 * grid)
         assert len(distances) == (1 if peak in (1, 4) else 2)
-    assert study.optimum([1.0, 1.5, 2.0], [0.0, 1.0, 0.0]) is None  # bracketed, but 3 samples
-    assert study.optimum([1.0, 1.5, 2.0, 2.5], [0.0, 1.0, 0.0, -1.0])["argmax"] > 1.0
-    assert study.optimum(LAMBDAS, -u) is None  # the maximum at the first sample
 
 
 def test_optimum_needs_four_finite_samples():
     x = np.array([0.5, 1.0, 1.5, 2.0, 2.5])
     y = -((x - 1.4) ** 2)
     assert study.optimum(x, y) is not None
-    assert study.optimum(x[:3], y[:3]) is None
+    assert study.optimum(x[1:5], y[1:5])["argmax"] > 1.0  # four are enough
+    assert study.optimum(x[1:4], y[1:4]) is None  # bracketed, but three
     assert study.optimum(x, np.where(x == 2.5, np.nan, y)) is None
