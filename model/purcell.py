@@ -157,7 +157,7 @@ def _first_fall(values: np.ndarray, start: int) -> int | None:
     return None
 
 
-def refine(amplitudes, sampled, f, tol: float = 1e-13) -> tuple[Root | None, Root | None]:
+def refine(amplitudes, sampled, f, tol: float) -> tuple[Root | None, Root | None]:
     """(peak, zero) of a curve sampled at ``amplitudes``, refined with ``f(a, tol) → (value,
     slope)``: the peak is bracketed by the samples either side of the sampled maximum (where
     the slope changes sign), the zero by the first fall through zero after it; None where

@@ -1,6 +1,7 @@
 """The Purcell sweep's exact peak and reversal (issue 16): independent checks of Δx(a), its
 sensitivity, and the roots the summary and the paper quote."""
 
+import dataclasses
 import types
 
 import numpy as np
@@ -110,28 +111,66 @@ def test_refine_brackets_the_sampled_peak_and_the_first_fall_after_it():
         assert 2 * purcell._XTOL < root.accuracy < 1e-10
 
 
+def test_the_peak_is_found_on_either_side_of_the_highest_sample():
+    """The peak of a sin a (near 7.9787, where tan a = −a) lies before or after the highest
+    sample, at an even or an odd index: the bracket is the samples either side of it."""
+    cases = set()
+    # the last two: the highest sample second and second to last (a bracket one sample wider
+    # would wrap round to the end, or run past it)
+    for amplitudes in [np.arange(s, 9.0, 0.1) for s in (7.0, 7.05, 7.1, 7.15, 7.2)] + [
+        np.arange(7.85, 8.2, 0.1),
+        np.arange(7.75, 8.1, 0.1),
+    ]:
+        i = int(np.argmax(amplitudes * np.sin(amplitudes)))
+        peak, _ = _refine_sampled(_a_sin_a, amplitudes)
+        assert peak.amplitude == pytest.approx(7.978665712413241, abs=1e-11), amplitudes
+        cases.add((i % 2, bool(amplitudes[i] < peak.amplitude)))
+    assert cases == {(0, True), (0, False), (1, True), (1, False)}  # each parity, each side
+
+
+def test_root_accuracy_is_the_change_at_a_hundred_times_tighter_tolerance():
+    """The tolerances a root search asks of its curve: tol for the root, tol/100 for the
+    accuracy's tighter pass, never another."""
+    asked = set()
+
+    def f(a, tol):
+        asked.add(tol)
+        return _a_sin_a(a, tol)
+
+    root = purcell._root(lambda x, t: f(x, t)[0], 3.0, 3.3, lambda x: f(x, 1e-9)[0], 1e-9)
+    assert root.amplitude == pytest.approx(np.pi, abs=root.accuracy)
+    assert asked == {1e-9, 1e-9 / 100}
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        root.accuracy = 0.0  # a root is read-only
+
+
 def test_root_accuracy_covers_an_error_that_scales_with_the_tolerance():
-    """A shallow curve computed with an error of 40 tol (the root moves with the tolerance):
+    """A shallow curve computed with an error of ±40 tol (the root moves with the tolerance):
     the stated accuracy bounds the distance to the exact root, 2.1, of a (2.1 − a) / 10, and
     is within 5 % of it (the slope in tol / slope is the bracket's secant)."""
 
-    def f(a, tol):
-        return a * (2.1 - a) / 10 + 40 * tol, (2.1 - 2 * a) / 10
+    for sign in (1, -1):  # the root found beyond the exact one, or short of it
 
-    peak, zero = _refine_sampled(f, np.arange(0, 2.5 + 1e-9, 0.25), tol=1e-9)
-    assert peak.amplitude == pytest.approx(1.05, abs=peak.accuracy)
-    error = abs(zero.amplitude - 2.1)
-    assert error > 1e-7  # the error is visible, bounded, and the bound is tight
-    assert error < zero.accuracy < 1.05 * error
+        def f(a, tol, sign=sign):
+            return a * (2.1 - a) / 10 + sign * 40 * tol, (2.1 - 2 * a) / 10
+
+        peak, zero = _refine_sampled(f, np.arange(0, 2.5 + 1e-9, 0.25), tol=1e-9)
+        assert peak.amplitude == pytest.approx(1.05, abs=peak.accuracy)
+        error = abs(zero.amplitude - 2.1)
+        assert error > 1e-7  # the error is visible, bounded, and the bound is tight
+        assert error < zero.accuracy < 1.05 * error
 
 
 def test_refine_finds_no_peak_at_an_end_of_the_sampling():
     """Rising throughout: neither root. Falling from the first sample (a sin a from a = 2):
-    no peak, and the zero at π."""
+    no peak, and the zero at π. Falling from 0: neither."""
     assert _refine_sampled(_a_sin_a, np.arange(0, 1.5, 0.25)) == (None, None)
     peak, zero = _refine_sampled(_a_sin_a, np.arange(2, 3.5, 0.25))
     assert peak is None
     assert zero.amplitude == pytest.approx(np.pi, abs=zero.accuracy)
+    # falling from zero at the first sample (a swimmer that goes backwards from the start):
+    # a value of 0 is not a fall through zero, so there is no reversal either
+    assert _refine_sampled(lambda a, tol: (-a * a, -2 * a), np.arange(0, 2, 0.25)) == (None, None)
 
 
 def test_no_bracket_gives_none(swimmers):
@@ -158,6 +197,11 @@ def test_a_tolerance_below_roundoff_is_met_at_roundoff():
     # the floor is relative: ROUNDOFF (1 + |value|), 1.6e-13 at 10
     assert purcell._converged(np.array([10.0]), np.array([10.0 + 1e-13]), 1e-300)
     assert not purcell._converged(np.array([10.0]), np.array([10.0 + 2e-13]), 1e-300)
+    # at 0 the floor is ROUNDOFF itself, and agreement means a difference below it
+    floor = purcell.ROUNDOFF
+    assert purcell._converged(np.array([0.0]), np.array([0.9 * floor]), 1e-300)
+    assert not purcell._converged(np.array([0.0]), np.array([floor]), 1e-300)
+    assert not purcell._converged(np.array([0.0]), np.array([floor]), floor)  # the tol: the same
 
 
 def test_refinement_that_never_agrees_is_reported_not_returned(monkeypatch):
