@@ -28,30 +28,43 @@ def sweep(numeric, coords, amplitudes):
 
 @pytest.mark.parametrize("regime", ["low_re", "high_re"])
 @pytest.mark.parametrize("a", [0.4, 1.3, 2.1])
-def test_displacement_and_bvi_match_the_magnus_integrator(swimmers, regime, a):
+def test_displacement_matches_the_magnus_integrator(models, regime, a):
     """Chebyshev quadrature of the nested integrals vs the SE(2) Magnus integrator."""
-    numeric, coords = swimmers[regime]
     stroke = strokes.purcell_square(a)
-    true = gait.integrate(gait.original_frame(numeric), stroke, tol=1e-13)
-    opt = gait.integrate(coords.body_velocity(numeric), stroke, tol=1e-13)
-    dx = purcell.displacement(numeric, a, 1.0)[0]
+    true = gait.integrate(gait.original_frame(models[regime]), stroke, tol=1e-13)
+    dx = purcell.displacement(models[regime], a, 1.0)[0]
     assert dx == pytest.approx(true.displacement[0], abs=1e-12)
-    assert purcell.bvi(coords, numeric, a, 1.0)[0] == pytest.approx(opt.bvi[0], abs=1e-12)
 
 
 @pytest.mark.parametrize("regime", ["low_re", "high_re"])
-def test_sensitivities_are_the_derivatives(swimmers, regime):
-    """dΔx/da from the variational equations (exact ∂A) and dBVI/da from Stokes' rim
-    integral, against central differences of the values (error O(h²) ≈ 1e-10)."""
+@pytest.mark.parametrize("a", [0.4, 1.3, 2.1])
+def test_bvi_matches_the_magnus_integrator(swimmers, regime, a):
+    """The panel rule's line integral vs the BVI the Magnus integrator accumulates."""
     numeric, coords = swimmers[regime]
+    opt = gait.integrate(coords.body_velocity(numeric), strokes.purcell_square(a), tol=1e-13)
+    assert purcell.bvi(coords, numeric, a, 1.0)[0] == pytest.approx(opt.bvi[0], abs=1e-12)
+
+
+def _central_differences_agree(f):
+    """f(a) → (value, derivative): the derivative against central differences of the value
+    (error O(h²) ≈ 1e-10) at two amplitudes."""
     h = 1e-5
     for a in (0.7, 1.6):
-        for f in (
-            lambda x: purcell.displacement(numeric, x, 1.0),
-            lambda x: purcell.bvi(coords, numeric, x, 1.0),
-        ):
-            fd = (f(a + h)[0] - f(a - h)[0]) / (2 * h)
-            assert f(a)[1] == pytest.approx(fd, abs=1e-9)
+        fd = (f(a + h)[0] - f(a - h)[0]) / (2 * h)
+        assert f(a)[1] == pytest.approx(fd, abs=1e-9)
+
+
+@pytest.mark.parametrize("regime", ["low_re", "high_re"])
+def test_displacement_sensitivity_is_its_derivative(models, regime):
+    """dΔx/da from the variational equations (exact ∂A)."""
+    _central_differences_agree(lambda x: purcell.displacement(models[regime], x, 1.0))
+
+
+@pytest.mark.parametrize("regime", ["low_re", "high_re"])
+def test_bvi_sensitivity_is_its_derivative(swimmers, regime):
+    """dBVI/da from Stokes' rim integral."""
+    numeric, coords = swimmers[regime]
+    _central_differences_agree(lambda x: purcell.bvi(coords, numeric, x, 1.0))
 
 
 @pytest.mark.slow  # two sweeps and eight root searches per regime: about 15 s each
