@@ -9,8 +9,8 @@ rest are marked skipped, as cosmic-ray's own filters do; --lines keeps only the 
 lines, to run a file in parts or recheck survivors with more tests), runs the sample with the test
 command (`python -m pytest -x -q` and the --tests arguments, default the fast suite; the
 derivations the unmutated run makes are reused by every mutant outside derivation/), and
-prints each survivor with its operator, line and source. cosmic-ray mutates the file in place
-and restores it after each mutant: do not edit or commit while it runs.
+prints each survivor with its operator, line, source and mutated source. cosmic-ray mutates the
+file in place and restores it after each mutant: do not edit or commit while it runs.
 """
 
 import argparse
@@ -108,9 +108,11 @@ def main() -> None:
                 ran += 1
                 if result.test_outcome == TestOutcome.SURVIVED:
                     m = item.mutations[0]
-                    survivors.append((m.start_pos[0], m.operator_name))
-    for line, operator in sorted(survivors):
-        print(f"SURVIVED line {line}: {operator}\n    {lines[line - 1].strip()}")
+                    added = [d[1:] for d in (result.diff or "").splitlines() if d[:1] == "+"]
+                    mutated = next((d for d in added if not d.startswith("++")), "?")
+                    survivors.append((m.start_pos[0], m.operator_name, mutated.strip()))
+    for line, operator, mutated in sorted(survivors):
+        print(f"SURVIVED line {line}: {operator}\n    {lines[line - 1].strip()}\n -> {mutated}")
     print(f"{len(survivors)} of {ran} sampled mutants survived")
 
 
