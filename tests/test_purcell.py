@@ -175,15 +175,28 @@ def test_root_accuracy_covers_an_error_that_scales_with_the_tolerance():
 
 
 def test_refine_finds_no_peak_at_an_end_of_the_sampling():
-    """Rising throughout: neither root. Falling from the first sample (a sin a from a = 2):
-    no peak, and the zero at π. Falling from 0: neither."""
+    """Rising throughout: neither root, in a long sweep too. Falling from the first sample
+    (a sin a from a = 2): no peak, and the zero at π. Falling from 0: neither."""
     assert _refine_sampled(_a_sin_a, np.arange(0, 1.5, 0.25)) == (None, None)
+    assert _refine_sampled(_a_sin_a, np.linspace(0, 1.5, 300)) == (None, None)
     peak, zero = _refine_sampled(_a_sin_a, np.arange(2, 3.5, 0.25))
     assert peak is None
     assert zero.amplitude == pytest.approx(np.pi, abs=zero.accuracy)
     # falling from zero at the first sample (a swimmer that goes backwards from the start):
     # a value of 0 is not a fall through zero, so there is no reversal either
     assert _refine_sampled(lambda a, tol: (-a * a, -2 * a), np.arange(0, 2, 0.25)) == (None, None)
+
+
+def test_a_zero_at_a_sample_and_an_exact_curves_accuracy():
+    """A fall onto zero is a fall through it: 1 − a sampled at 0, 0.5, 1, 1.5 reverses at
+    1. A curve computed exactly (0.1 − a)/2, reversing in the first bracket [0, 0.25]: the
+    accuracy is the two searches' bracket tolerance plus tol over the slope, 2·xtol + 2 tol."""
+    _, zero = _refine_sampled(lambda a, tol: (1 - a, -1.0), np.arange(0, 2, 0.5))
+    assert zero.amplitude == 1.0
+    tol = 5e-13  # both terms of the accuracy count
+    _, zero = _refine_sampled(lambda a, tol: ((0.1 - a) / 2, -0.5), np.arange(0, 1, 0.25), tol)
+    assert zero.amplitude == pytest.approx(0.1, abs=zero.accuracy)
+    assert zero.accuracy == pytest.approx(2 * purcell._XTOL + tol / 0.5, rel=1e-9, abs=0)
 
 
 def test_no_bracket_gives_none(swimmers):
