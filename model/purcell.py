@@ -162,6 +162,8 @@ def refine(amplitudes, sampled, f, tol: float) -> tuple[Root | None, Root | None
     slope)``: the peak is bracketed by the samples either side of the sampled maximum (where
     the slope changes sign), the zero by the first fall through zero after it; None where
     there is no bracket."""
+    if not tol >= 0:  # the accuracy adds tol / slope: a negative one would shrink it
+        raise ValueError(f"the integration tolerance must be a number >= 0, got {tol!r}")
     a = np.asarray(amplitudes, dtype=float)
     sampled = np.asarray(sampled, dtype=float)
     i = int(np.argmax(sampled))

@@ -197,6 +197,14 @@ def test_a_zero_at_a_sample_and_an_exact_curves_accuracy():
     _, zero = _refine_sampled(lambda a, tol: ((0.1 - a) / 2, -0.5), np.arange(0, 1, 0.25), tol)
     assert zero.amplitude == pytest.approx(0.1, abs=zero.accuracy)
     assert zero.accuracy == pytest.approx(2 * purcell._XTOL + tol / 0.5, rel=1e-9, abs=0)
+    _, zero = _refine_sampled(lambda a, tol: ((0.1 - a) / 2, -0.5), np.arange(0, 1, 0.25), 0.0)
+    assert zero.accuracy == 2 * purcell._XTOL  # tolerance 0: met at roundoff, and allowed
+
+
+@pytest.mark.parametrize("tol", [-1e-13, float("nan")])
+def test_a_tolerance_that_is_not_a_number_at_least_zero_is_refused(tol):
+    with pytest.raises(ValueError, match="tolerance must be a number >= 0, got"):
+        _refine_sampled(_a_sin_a, np.arange(2, 3.5, 0.25), tol)
 
 
 def test_no_bracket_gives_none(swimmers):
