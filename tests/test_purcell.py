@@ -45,6 +45,23 @@ def test_bvi_matches_the_magnus_integrator(swimmers, regime, a):
     assert purcell.bvi(coords, numeric, a, 1.0)[0] == pytest.approx(opt.bvi[0], abs=1e-12)
 
 
+@pytest.mark.parametrize("regime", ["low_re", "high_re"])
+def test_a_swimmer_twice_as_long_moves_as_many_body_lengths(swimmers, regime):
+    """Δx, dΔx/da, the BVI and dBVI/da are in body lengths: a swimmer of length 2 (the same
+    shape, scaled) gives what the unit one gives, divided by its length."""
+    from swimgeom.model.connection import connection
+
+    long = connection(regime, {"length": 2.0})
+    coords = optimize(long, Grid(31))
+    numeric, unit_coords = swimmers[regime]
+    np.testing.assert_allclose(
+        purcell.displacement(long, 1.3, 2.0), purcell.displacement(numeric, 1.3, 1.0), atol=1e-12
+    )
+    np.testing.assert_allclose(
+        purcell.bvi(coords, long, 1.3, 2.0), purcell.bvi(unit_coords, numeric, 1.3, 1.0), atol=1e-12
+    )
+
+
 def _central_differences_agree(f):
     """f(a) → (value, derivative): the derivative against central differences of the value
     (error O(h²) ≈ 1e-10) at two amplitudes."""
