@@ -48,18 +48,21 @@ def test_bvi_matches_the_magnus_integrator(swimmers, regime, a):
 @pytest.mark.parametrize("regime", ["low_re", "high_re"])
 def test_a_swimmer_twice_as_long_moves_as_many_body_lengths(swimmers, regime):
     """Δx, dΔx/da, the BVI and dBVI/da are in body lengths: a swimmer of length 2 (the same
-    shape, scaled) gives what the unit one gives, divided by its length."""
+    shape, scaled) gives its Magnus integration's values over 2, and the unit one's slopes."""
     from swimgeom.model.connection import connection
 
     long = connection(regime, {"length": 2.0})
     coords = optimize(long, Grid(31))
     numeric, unit_coords = swimmers[regime]
-    np.testing.assert_allclose(
-        purcell.displacement(long, 1.3, 2.0), purcell.displacement(numeric, 1.3, 1.0), atol=1e-12
-    )
-    np.testing.assert_allclose(
-        purcell.bvi(coords, long, 1.3, 2.0), purcell.bvi(unit_coords, numeric, 1.3, 1.0), atol=1e-12
-    )
+    square = strokes.purcell_square(1.3)
+    true = gait.integrate(gait.original_frame(long), square, tol=1e-13).displacement[0] / 2
+    opt = gait.integrate(coords.body_velocity(long), square, tol=1e-13).bvi[0] / 2
+    dx, slope = purcell.displacement(long, 1.3, 2.0)
+    assert dx == pytest.approx(true, abs=1e-12)
+    assert slope == pytest.approx(purcell.displacement(numeric, 1.3, 1.0)[1], abs=1e-12)
+    bvi, rim = purcell.bvi(coords, long, 1.3, 2.0)
+    assert bvi == pytest.approx(opt, abs=1e-12)
+    assert rim == pytest.approx(purcell.bvi(unit_coords, numeric, 1.3, 1.0)[1], abs=1e-12)
 
 
 def _central_differences_agree(f):
