@@ -71,7 +71,7 @@ def _edge_pass(numeric, a: float, n: int, start: np.ndarray):
     return state
 
 
-def displacement(numeric, a: float, length: float, tol: float = 1e-13) -> tuple[float, float]:
+def displacement(numeric, a: float, length: float, tol: float) -> tuple[float, float]:
     """(Δx, dΔx/da) of the clockwise Purcell square of amplitude ``a`` rad, in body lengths,
     converged to ``tol`` or to roundoff (RuntimeError if 4096 nodes per edge do not get there)."""
     n, previous = 16, None
@@ -94,7 +94,7 @@ def _panels(a: float, knots: np.ndarray, m: int) -> tuple[np.ndarray, np.ndarray
     return (lo + h * (x + 1) / 2).ravel(), (h * w / 2).ravel()
 
 
-def bvi(coords, numeric, a: float, length: float, tol: float = 1e-13) -> tuple[float, float]:
+def bvi(coords, numeric, a: float, length: float, tol: float) -> tuple[float, float]:
     """(BVI_x, dBVI_x/da) of the clockwise square in optimized coordinates, body lengths:
     the line integral ∮ A⃗'ˣ·dr and, by Stokes (BVI = −∬ h over the square), the rim integral
     −∮ h ds of the optimized x height function h; panel Gauss rules refined until two

@@ -15,6 +15,8 @@ from swimgeom.model.coordinates import optimize
 from swimgeom.model.fields import Grid, original
 from swimgeom.model.formats import SWEEP_COLUMNS, read_coordinates
 
+TOL = 1e-13  # the Purcell integrations' tolerance (the sweep step's)
+
 UNEQUAL = {"link_ratio": 2.0, "length": 3.0}  # outer links twice the middle one: L = 3/10
 
 
@@ -121,7 +123,7 @@ def test_a_sweep_row_against_independent_integrals(models, coords, name):
     n, oc, a = models[name], coords[name], 2.0
     row = analysis.purcell_row(n, oc, a, 1e-11, 1.0)
     assert set(row) == set(SWEEP_COLUMNS) and row["amplitude"] == a
-    dx, _ = purcell.displacement(n, a, 1.0)
+    dx, _ = purcell.displacement(n, a, 1.0, TOL)
     # to the tolerance asked for: the integrator's first pass is off by 8e-10 (low Re) and
     # 1e-9 (high Re) at this amplitude
     assert abs(row["dx"] - dx) < 1e-10
@@ -130,7 +132,7 @@ def test_a_sweep_row_against_independent_integrals(models, coords, name):
     assert [row["dy"], row["dtheta"]] == pytest.approx(true.displacement[1:], abs=1e-10)
     line = estimates.line_integral(lambda x, y: -n.connection(x, y), square, 256)
     assert row["bvi_x_original"] == pytest.approx(line[0], rel=1e-8)
-    assert abs(row["bvi_x_optimized"] - purcell.bvi(oc, n, a, 1.0)[0]) < 1e-10
+    assert abs(row["bvi_x_optimized"] - purcell.bvi(oc, n, a, 1.0, TOL)[0]) < 1e-10
 
     # the cBVIs: the default area rule against a finer one (in the optimized frame β's spline
     # knots cut its panels: 4e-10 apart here)
@@ -175,7 +177,7 @@ def test_the_sweep_files(models, coords, tmp_path, capsys):
         assert s[k] == v, k
     assert 1.0 < s["peak_amplitude"] < 1.5
     assert s["peak_dx"] == pytest.approx(
-        purcell.displacement(models["low_re"], s["peak_amplitude"], 1.0)[0]
+        purcell.displacement(models["low_re"], s["peak_amplitude"], 1.0, TOL)[0]
     )
     assert 2.0 < s["sign_reversal_amplitude"] < 2.25
     assert abs(s["dx_at_sign_reversal"]) < 1e-12
@@ -220,4 +222,4 @@ def test_steps_use_the_model_they_are_given(unequal, tmp_path):
     np.testing.assert_allclose(com, link_centres(0.4, -0.9, 0.3, 2.0)[:, :2].mean(axis=0))
     table, summary = tmp_path / "sweep.csv", tmp_path / "summary.json"
     rows = analysis.run_sweep("low_re", {}, oc, [0.5], 1e-10, table, summary, unequal)
-    assert abs(rows[0]["dx"] - purcell.displacement(unequal, 0.5, 1.0)[0]) < 1e-10
+    assert abs(rows[0]["dx"] - purcell.displacement(unequal, 0.5, 1.0, TOL)[0]) < 1e-10

@@ -11,6 +11,8 @@ from swimgeom.model import gait, purcell, strokes
 from swimgeom.model.coordinates import optimize
 from swimgeom.model.fields import Grid
 
+TOL = 1e-13  # the Purcell integrations' tolerance (the sweep step's)
+
 
 @pytest.fixture(scope="module")
 def swimmers(models):
@@ -21,8 +23,8 @@ def swimmers(models):
 
 
 def sweep(numeric, coords, amplitudes):
-    dx = [purcell.displacement(numeric, a, 1.0)[0] for a in amplitudes]
-    bvi = [purcell.bvi(coords, numeric, a, 1.0)[0] if a > 0 else 0.0 for a in amplitudes]
+    dx = [purcell.displacement(numeric, a, 1.0, TOL)[0] for a in amplitudes]
+    bvi = [purcell.bvi(coords, numeric, a, 1.0, TOL)[0] if a > 0 else 0.0 for a in amplitudes]
     return dx, bvi
 
 
@@ -32,7 +34,7 @@ def test_displacement_matches_the_magnus_integrator(models, regime, a):
     """Chebyshev quadrature of the nested integrals vs the SE(2) Magnus integrator."""
     stroke = strokes.purcell_square(a)
     true = gait.integrate(gait.original_frame(models[regime]), stroke, tol=1e-13)
-    dx = purcell.displacement(models[regime], a, 1.0)[0]
+    dx = purcell.displacement(models[regime], a, 1.0, TOL)[0]
     assert dx == pytest.approx(true.displacement[0], abs=1e-12)
 
 
@@ -42,7 +44,7 @@ def test_bvi_matches_the_magnus_integrator(swimmers, regime, a):
     """The panel rule's line integral vs the BVI the Magnus integrator accumulates."""
     numeric, coords = swimmers[regime]
     opt = gait.integrate(coords.body_velocity(numeric), strokes.purcell_square(a), tol=1e-13)
-    assert purcell.bvi(coords, numeric, a, 1.0)[0] == pytest.approx(opt.bvi[0], abs=1e-12)
+    assert purcell.bvi(coords, numeric, a, 1.0, TOL)[0] == pytest.approx(opt.bvi[0], abs=1e-12)
 
 
 @pytest.mark.parametrize("regime", ["low_re", "high_re"])
@@ -57,12 +59,12 @@ def test_a_swimmer_twice_as_long_moves_as_many_body_lengths(swimmers, regime):
     square = strokes.purcell_square(1.3)
     true = gait.integrate(gait.original_frame(long), square, tol=1e-13).displacement[0] / 2
     opt = gait.integrate(coords.body_velocity(long), square, tol=1e-13).bvi[0] / 2
-    dx, slope = purcell.displacement(long, 1.3, 2.0)
+    dx, slope = purcell.displacement(long, 1.3, 2.0, TOL)
     assert dx == pytest.approx(true, abs=1e-12)
-    assert slope == pytest.approx(purcell.displacement(numeric, 1.3, 1.0)[1], abs=1e-12)
-    bvi, rim = purcell.bvi(coords, long, 1.3, 2.0)
+    assert slope == pytest.approx(purcell.displacement(numeric, 1.3, 1.0, TOL)[1], abs=1e-12)
+    bvi, rim = purcell.bvi(coords, long, 1.3, 2.0, TOL)
     assert bvi == pytest.approx(opt, abs=1e-12)
-    assert rim == pytest.approx(purcell.bvi(unit_coords, numeric, 1.3, 1.0)[1], abs=1e-12)
+    assert rim == pytest.approx(purcell.bvi(unit_coords, numeric, 1.3, 1.0, TOL)[1], abs=1e-12)
 
 
 def _central_differences_agree(f):
@@ -77,14 +79,14 @@ def _central_differences_agree(f):
 @pytest.mark.parametrize("regime", ["low_re", "high_re"])
 def test_displacement_sensitivity_is_its_derivative(models, regime):
     """dΔx/da from the variational equations (exact ∂A)."""
-    _central_differences_agree(lambda x: purcell.displacement(models[regime], x, 1.0))
+    _central_differences_agree(lambda x: purcell.displacement(models[regime], x, 1.0, TOL))
 
 
 @pytest.mark.parametrize("regime", ["low_re", "high_re"])
 def test_bvi_sensitivity_is_its_derivative(swimmers, regime):
     """dBVI/da from Stokes' rim integral."""
     numeric, coords = swimmers[regime]
-    _central_differences_agree(lambda x: purcell.bvi(coords, numeric, x, 1.0))
+    _central_differences_agree(lambda x: purcell.bvi(coords, numeric, x, 1.0, TOL))
 
 
 @pytest.mark.slow  # two sweeps and eight root searches per regime: about 15 s each
@@ -103,11 +105,11 @@ def test_exact_roots(swimmers, regime):
     # the exact peak lies between the samples either side of the sampled one and beats all
     assert coarse[i - 1] < s["peak_amplitude"] < coarse[i + 1]
     assert s["peak_dx"] >= max(dx)
-    slope_at_peak = purcell.displacement(numeric, s["peak_amplitude"], 1.0)[1]
+    slope_at_peak = purcell.displacement(numeric, s["peak_amplitude"], 1.0, TOL)[1]
     assert slope_at_peak == pytest.approx(0, abs=1e-11)
     # Δx vanishes at the reported reversal
-    assert abs(purcell.displacement(numeric, s["sign_reversal_amplitude"], 1.0)[0]) < 1e-9
-    assert abs(purcell.bvi(coords, numeric, s["bvi_optimized_zero_amplitude"], 1.0)[0]) < 1e-9
+    assert abs(purcell.displacement(numeric, s["sign_reversal_amplitude"], 1.0, TOL)[0]) < 1e-9
+    assert abs(purcell.bvi(coords, numeric, s["bvi_optimized_zero_amplitude"], 1.0, TOL)[0]) < 1e-9
     # refining the sampling moves nothing beyond the stated accuracy
     for key in (
         "peak_amplitude",
@@ -264,7 +266,7 @@ def test_refinement_that_never_agrees_is_reported_not_returned(monkeypatch):
     rng = np.random.default_rng(0)
     monkeypatch.setattr(purcell, "_edge_pass", lambda *args: rng.normal(size=4))
     with pytest.raises(RuntimeError, match="Purcell displacement at a = 0.7 did not converge"):
-        purcell.displacement(None, 0.7, 1.0)
+        purcell.displacement(None, 0.7, 1.0, TOL)
 
     def noise(numeric, a1, a2):
         n = len(a1)
