@@ -180,7 +180,7 @@ def test_a_point_reranks_the_displacement_searchs_best_optima_exactly(monkeypatc
         return {"candidates": [np.array([[k, 0.0], [0.1, 0.0], [0.0, 0.1]]) for k in range(8)]}
 
     def exact_evaluation(numeric, coords, stroke, tol):
-        assert tol == pytest.approx(1e-8 * 2.0, rel=1e-15)  # 1e-8 body lengths of length 2
+        assert tol == pytest.approx(1e-8 * 2.0, rel=1e-15, abs=0)  # 1e-8 body lengths of length 2
         k = int(stroke.mean[0])
         return {"distance": distance[k], "efficiency": efficiency[k]}
 
@@ -329,7 +329,7 @@ def test_table_and_optima_of_known_points(tmp_path):
         exact = study.optimum(lam, curve)
         assert o["argmax"] == pytest.approx(exact["argmax"], rel=1e-12)
         assert o["max"] == pytest.approx(exact["max"], rel=1e-12)
-        assert o["relative_accuracy"] == pytest.approx(exact["relative_accuracy"], rel=1e-12)
+        assert o["relative_accuracy"] == pytest.approx(exact["relative_accuracy"], rel=1e-12, abs=0)
         assert o["sampled_argmax"] == lam[np.argmax(curve)] and o["at_default"] == curve[2]
         assert o["gain_over_default"] == pytest.approx(exact["max"] / curve[2] - 1, rel=1e-12)
     rising = found[(2.0, "efficient_stroke_d_over_s")]
