@@ -180,6 +180,23 @@ def test_joint_peak_bounds_each_angle_from_above_and_tightly():
             assert np.all(peak >= true) and np.all(peak - true < 1e-3 * np.abs(c).sum(axis=0))
 
 
+def test_joint_peak_is_tight_for_a_peak_midway_between_samples():
+    """α1 = A sin 2πk(t − Δt/2), Δt = 1/(4 N_T): each peak lies midway between two of the 4·N_T
+    samples, which fall short of A by A (2πk)² Δt²/8 (3e-4 A at order 8), the slack
+    joint_peak adds for the sine term. The bound is A to within the slack of the small cosine
+    term the half-sample shift brings (7e-6 A): a slack 1/9 smaller, or a sine term counted
+    as order 9, would fall below A or lie 6e-5 A above it."""
+    order, amplitude = 8, 0.7
+    shift = 2 * np.pi * order / (4 * optimal.N_T) / 2  # half a sample, in phase
+    c = np.zeros((2 * order + 1, 2))
+    c[2 * order - 1, 0] = -amplitude * np.sin(shift)  # cos 2πkt
+    c[2 * order, 0] = amplitude * np.cos(shift)  # sin 2πkt
+    c[0, 1] = 0.2  # α2 constant: no slack
+    peak = optimal.joint_peak(c)
+    assert amplitude <= peak[0] <= amplitude * (1 + 1.5e-5)
+    assert peak[1] == 0.2
+
+
 @pytest.mark.slow  # a study point's height table and stroke search
 def test_displacement_search_keeps_a_stroke_pressed_into_the_limit():
     """At link ratio 2, drag ratio 10 the best stroke within ±1.5 rad has a lobe pressed into
