@@ -29,6 +29,8 @@ _XTOL = 1e-12  # rad, Brent's bracket tolerance
 #: (1 + |value|) (measured: dΔx/da ≈ −0.86 at the high-Re reversal jitters by 2e-15 between
 #: 128 and 2048 nodes per edge, so the Brent roots' 100× tighter pass at 1e-15 could fail)
 ROUNDOFF = 64 * np.finfo(float).eps
+#: the integration tolerance of the sweep's exact roots, :func:`exact_summary`'s default
+EXACT_TOLERANCE = 1e-13
 
 
 def _edge_pass(numeric, a: float, n: int, start: np.ndarray):
@@ -181,7 +183,7 @@ def refine(amplitudes, sampled, f, tol: float) -> tuple[Root | None, Root | None
 
 
 def exact_summary(
-    numeric, coords, amplitudes, dx, bvi_opt, length: float, tol: float = 1e-13
+    numeric, coords, amplitudes, dx, bvi_opt, length: float, tol: float = EXACT_TOLERANCE
 ) -> dict:
     """Peak and sign reversal of Δx(a) and of the optimized-frame BVI(a), each refined from
     the sampled curves ``dx`` and ``bvi_opt`` at ``amplitudes`` (:func:`refine`). Keys (None

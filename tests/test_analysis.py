@@ -15,7 +15,7 @@ from swimgeom.model.coordinates import optimize
 from swimgeom.model.fields import Grid, original
 from swimgeom.model.formats import SWEEP_COLUMNS, read_coordinates
 
-TOL = 1e-13  # the Purcell integrations' tolerance (the sweep step's)
+TOL = purcell.EXACT_TOLERANCE  # the Purcell integrations' tolerance (the sweep step's)
 
 UNEQUAL = {"link_ratio": 2.0, "length": 3.0}  # outer links twice the middle one: L = 3/10
 

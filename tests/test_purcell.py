@@ -11,7 +11,7 @@ from swimgeom.model import gait, purcell, strokes
 from swimgeom.model.coordinates import optimize
 from swimgeom.model.fields import Grid
 
-TOL = 1e-13  # the Purcell integrations' tolerance (the sweep step's)
+TOL = purcell.EXACT_TOLERANCE  # the Purcell integrations' tolerance (the sweep step's)
 
 
 @pytest.fixture(scope="module")
