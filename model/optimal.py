@@ -423,14 +423,14 @@ def is_pinched(samples: np.ndarray) -> bool:
 
 
 def principal_axes(samples: np.ndarray) -> dict:
-    """Orientation (deg from the α1 axis, in (−90, 90]) and aspect ratio of a closed curve."""
+    """Orientation of the major axis (deg from the α1 axis, in [−90, 90]; ±90 is the α2 axis)
+    and aspect ratio (major/minor, ≥ 1) of a closed curve's samples, from their covariance C:
+    tilt = ½ atan2(2 C₁₂, C₁₁ − C₂₂), aspect = √(λ_max/λ_min)."""
     c = samples - samples.mean(axis=0)
-    vals, vecs = np.linalg.eigh(c.T @ c / len(c))
-    major = vecs[:, 1] * np.sign(vecs[0, 1] or 1.0)
-    return {
-        "tilt_deg": float(np.degrees(np.arctan2(major[1], major[0]))),
-        "aspect": float(np.sqrt(vals[1] / vals[0])),
-    }
+    cov = c.T @ c / len(c)
+    small, large = np.linalg.eigvalsh(cov)
+    tilt = 0.5 * np.arctan2(2 * cov[0, 1], cov[0, 0] - cov[1, 1])
+    return {"tilt_deg": float(np.degrees(tilt)), "aspect": float(np.sqrt(large / small))}
 
 
 def describe(

@@ -281,3 +281,72 @@ def test_an_unknown_objective_is_refused(low_re):
     _, _, objective, _ = low_re
     with pytest.raises(ValueError, match="objective kind must be 'efficiency' or 'displacement'"):
         optimal.optimize_stroke(objective, "speed", np.pi, 1.0)
+
+
+def _ellipse(centre, semi_axes, tilt_deg, n=200, phase=0.3) -> np.ndarray:
+    """n samples, uniform in the parameter, of an ellipse with these semi-axes (along its own
+    x and y), its own x axis tilted by tilt_deg from the α1 axis."""
+    t = phase + 2 * np.pi * np.arange(n) / n
+    local = np.column_stack([semi_axes[0] * np.cos(t), semi_axes[1] * np.sin(t)])
+    c, s = np.cos(np.radians(tilt_deg)), np.sin(np.radians(tilt_deg))
+    return local @ np.array([[c, s], [-s, c]]) + centre
+
+
+@pytest.mark.parametrize(
+    "semi_axes, tilt, major_tilt",
+    [
+        ((1.3, 0.4), 0.0, 0.0),
+        ((1.3, 0.4), 30.0, 30.0),
+        ((1.3, 0.4), -60.0, -60.0),
+        ((1.3, 0.4), 89.0, 89.0),
+        ((1.3, 0.4), -89.5, -89.5),
+        ((1.3, 0.4), 150.0, -30.0),  # an axis, not a direction: folded into [−90, 90]
+        ((0.4, 1.3), 30.0, -60.0),  # the major axis is the ellipse's own y axis
+        ((0.4, 1.3), -45.0, 45.0),
+    ],
+)
+def test_principal_axes_of_an_ellipse(semi_axes, tilt, major_tilt):
+    """Samples uniform in the parameter have covariance R diag(a², b²)/2 Rᵀ: the major axis's
+    tilt and the ratio of the semi-axes, wherever the ellipse is centred."""
+    axes = optimal.principal_axes(_ellipse((0.5, -0.2), semi_axes, tilt))
+    assert axes["tilt_deg"] == pytest.approx(major_tilt, abs=1e-10)
+    assert axes["aspect"] == pytest.approx(1.3 / 0.4, rel=1e-12)
+
+
+def test_principal_axes_along_the_second_axis_is_at_plus_or_minus_90():
+    axes = optimal.principal_axes(_ellipse((0.0, 0.0), (1.3, 0.4), 90.0))
+    assert abs(axes["tilt_deg"]) == pytest.approx(90.0, abs=1e-10)
+    assert axes["aspect"] == pytest.approx(1.3 / 0.4, rel=1e-12)
+
+
+def test_describe_records_the_stroke_its_exact_figures_and_its_shape(low_re):
+    """The JSON record of an optimum: its coefficients, the exact SE(2) displacement (against
+    gait.integrate) and path length (against a finer rule), the dimensionless efficiency, the
+    search's figures passed through, and the shape of 256 samples (a tilted ellipse here)."""
+    n, coords, _, _ = low_re
+    c = np.zeros((5, 2))
+    c[0] = (0.1, -0.05)
+    c[1:3] = _ellipse((0, 0), (1.0, 0.4), 35.0, n=4, phase=0.0)[[0, 1]]  # cos, sin rows
+    estimate, run = {"dx": 0.123}, {"iterations": 17, "wall_time": 2.5}
+    d = optimal.describe(n, coords, c, estimate, 1e-10, 3.0, run)
+    stroke = strokes.Fourier(c[0], c[1::2], c[2::2])
+    assert d["coefficients"] == {
+        "mean": c[0].tolist(),
+        "cos": c[1::2].tolist(),
+        "sin": c[2::2].tolist(),
+    }
+    true = gait.integrate(coords.body_velocity(n), stroke, tol=1e-12).displacement
+    assert [d["dx"], d["dy"], d["dtheta"]] == pytest.approx(true, abs=1e-9)
+    assert d["distance"] == pytest.approx(np.hypot(*true[:2]), abs=1e-9)
+    t = np.arange(8192) / 8192
+    v, m = stroke.velocity(t), n.metric(*stroke.position(t).T)
+    length = np.mean(np.sqrt(np.einsum("ni,nij,nj->n", v, m, v)))
+    assert d["pathlength"] == pytest.approx(length, rel=1e-12)
+    assert d["efficiency"] == d["distance"] / d["pathlength"]
+    assert d["dimensionless_efficiency"] == 3.0 * d["efficiency"] ** 2
+    assert (d["estimate"], d["iterations"], d["wall_time"]) == (estimate, 17, 2.5)
+    samples = np.array(d["samples"])
+    np.testing.assert_array_equal(samples, stroke.position(np.arange(256) / 256))
+    assert d["crossed"] is False and d["pinched"] is False and d["hull_deficit"] < 1e-12
+    assert d["principal_axes"]["tilt_deg"] == pytest.approx(35.0, abs=1e-10)
+    assert d["principal_axes"]["aspect"] == pytest.approx(2.5, rel=1e-12)
