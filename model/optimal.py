@@ -35,6 +35,7 @@ from .coordinates import OptimizedCoordinates
 LIMIT_MARGIN = 2e-3  # constraints sit this much (relative) inside a joint limit: see joint_limit
 N_T = 256  # time nodes: the trapezoid rule is spectrally accurate for periodic integrands
 _GL = np.polynomial.legendre.leggauss(24)
+AMPLITUDE_SAMPLES = 48  # circles' and squares' amplitudes scanned before a 1-D refinement
 
 
 @dataclass(frozen=True)
@@ -285,23 +286,34 @@ def _slsqp(fun, x0, args=(), *, jac, bounds, constraints, max_iter, restarts=5, 
     return res
 
 
-def best_circle_and_square(numeric, coords, tol: float, bound: float) -> dict:
-    """Best clockwise origin-centred circle and Purcell square by exact efficiency (1-D search)."""
+def best_circle_and_square(
+    numeric, coords, tol: float, bound: float, samples: int = AMPLITUDE_SAMPLES
+) -> dict:
+    """Best clockwise origin-centred circle and Purcell square by exact efficiency d/S over
+    amplitudes [0.05, bound] rad: the best of ``samples`` evenly spaced amplitudes, refined by
+    a bounded 1-D search between its neighbours. The efficiency has more than one maximum in
+    amplitude (at low Re the square's second, beyond the reversal of Δx near 2.1 rad, is the
+    higher), so a 1-D search over the whole range alone can stop at the lower one."""
+    grid = np.linspace(0.05, bound, samples)
     out = {}
     for name, make in (
         ("best_circle", lambda a: strokes.circle((0, 0), a)),
         ("best_purcell_square", strokes.purcell_square),
     ):
+
+        def efficiency(a, make=make):
+            return exact_evaluation(numeric, coords, make(a), tol)["efficiency"]
+
+        scan = [efficiency(a) for a in grid]
+        i = int(np.argmax(scan))
         res = minimize_scalar(
-            lambda a, make=make: -exact_evaluation(numeric, coords, make(a), tol)["efficiency"],
-            bounds=(0.05, bound),
+            lambda a, f=efficiency: -f(a),
+            bounds=(grid[max(i - 1, 0)], grid[min(i + 1, samples - 1)]),
             method="bounded",
             options={"xatol": 1e-4},
         )
-        out[name] = {
-            "amplitude": float(res.x),
-            **exact_evaluation(numeric, coords, make(res.x), tol),
-        }
+        a = float(res.x) if -res.fun > scan[i] else float(grid[i])
+        out[name] = {"amplitude": a, **exact_evaluation(numeric, coords, make(a), tol)}
     return out
 
 

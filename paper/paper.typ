@@ -18,6 +18,10 @@
 #let S = N.strokes
 #let r(x, d: 3) = str(calc.round(x, digits: d))
 #let pct(x) = str(calc.round(100 * x, digits: 2)) + " %"
+// the circle and Purcell square that beat the low-Re speed-optimal stroke, if any (name, record)
+#let beaten = (("circle", S.low_re.best_circle), ("Purcell square", S.low_re.best_purcell_square)).filter(
+  b => b.at(1).efficiency >= S.low_re.efficiency.efficiency,
+)
 #let sci(x) = {
   let e = calc.floor(calc.log(x, base: 10) + 1e-9)
   let m = calc.round(x / calc.pow(10.0, e), digits: 2)
@@ -52,7 +56,10 @@
   #pct(high.max_rel_error_bvi_optimized) (high Re), against
   #pct(low.max_rel_error_bvi_original) and #pct(high.max_rel_error_bvi_original) in the
   original coordinates. The speed-optimal low-Re stroke, computed from the height functions and
-checked by exact integration, beats every circle and Purcell square.
+checked by exact integration, #if beaten.len() == 0 [beats every circle and Purcell square.] else [beats
+#if beaten.len() == 1 [every #beaten.at(0).at(0) but not the best] else [neither the best circle nor the best]
+#beaten.at(-1).at(0), whose amplitude of #r(beaten.at(-1).at(1).amplitude, d: 2) rad lies beyond the
+search's starts.]
 ]
 
 = The swimmers
@@ -161,9 +168,13 @@ $S E(2)$.
 #let sh = S.high_re
 At low Re the speed-optimal stroke reaches $d slash S = #r(so.efficiency.efficiency, d: 4)$
 ($d = #r(so.efficiency.distance, d: 4)$ body lengths per cycle, net rotation
-#r(so.efficiency.dtheta, d: 6)) against #r(so.best_circle.efficiency, d: 4) for the best circle and
-#r(so.best_purcell_square.efficiency, d: 4) for the best Purcell square; the height-function
-estimate was #r(so.efficiency.estimate.efficiency, d: 4). Its dimensionless efficiency is
+#r(so.efficiency.dtheta, d: 6)) against #r(so.best_circle.efficiency, d: 4) for the best circle
+(amplitude #r(so.best_circle.amplitude, d: 2) rad) and #r(so.best_purcell_square.efficiency, d: 4)
+for the best Purcell square (#r(so.best_purcell_square.amplitude, d: 2) rad); the height-function
+estimate was #r(so.efficiency.estimate.efficiency, d: 4). #if beaten.len() > 0 [The search is a
+local one, from circles and ellipses of at most 1.2 rad: a stroke as large as the best
+#beaten.at(-1).at(0), reaching shapes where the outer links fold back over the middle one, is
+beyond it.] Its dimensionless efficiency is
 #r(so.efficiency.dimensionless_efficiency, d: 4). #if so.efficiency.pinched [It is pinched at the
 centre, like Tam and Hosoi's.] else [Unlike Tam and Hosoi's "peanut" it is convex, a rounded
 oblong (@stroke-shapes asks why).]

@@ -18,6 +18,33 @@ def low_re(models):
     return n, coords, objective, run
 
 
+def test_height_table_holds_the_total_x_height_and_its_primitive(low_re):
+    """The table's DA'_x passes through the optimized coordinates' total x height at its
+    nodes; its primitive P(α1, α2) = ∫₀^α1 DA'_x ds is a Gauss–Legendre rule's of order 96 to
+    1e-8 there (1e-7 of |P|: the table's order 24 at the far corners) and to 1e-7 between
+    them; ∂P/∂α1 is DA'_x to 1e-4 of its largest value (the splines' derivative)."""
+    n, coords, objective, _ = low_re
+    table, w = objective.table, coords.grid.half_width
+    assert table.half_width == w
+    axis = np.linspace(-w, w, 101)
+
+    def height(a1, a2):
+        return float(coords.height_functions(n, np.array(a1), np.array(a2)).total[..., 0])
+
+    top = np.max(np.abs(table.height.ev(*np.meshgrid(axis, axis))))
+    x, wq = np.polynomial.legendre.leggauss(96)
+    rng = np.random.default_rng(3)
+    nodes = [(axis[i], axis[j]) for i, j in [(0, 0), (10, 50), (73, 12), (100, 100), (88, 3)]]
+    for k, (a1, a2) in enumerate(nodes + [tuple(p) for p in rng.uniform(-w, w, (5, 2))]):
+        h = height(a1, a2)
+        assert table.height.ev(a1, a2) == pytest.approx(h, abs=1e-15 if k < 5 else 1e-8)
+        s = a1 * (x + 1) / 2  # Gauss–Legendre of order 96 on [0, α1]
+        heights = coords.height_functions(n, s, np.full_like(s, a2)).total[..., 0]
+        primitive = a1 / 2 * wq @ heights
+        assert table.primitive.ev(a1, a2) == pytest.approx(primitive, abs=1e-8 if k < 5 else 1e-7)
+        assert table.primitive.ev(a1, a2, dx=1) == pytest.approx(h, abs=1e-4 * top)
+
+
 def efficiency(objective, p):
     dx, s, _, _ = objective.evaluate(p)
     return dx / s
@@ -46,7 +73,9 @@ def test_estimate_matches_exact_integration_closely(low_re):
     assert dx_est == pytest.approx(exact["dx"], rel=0.03)  # the optimized-coordinate estimate
 
 
-def test_optimum_beats_circles_and_squares(low_re):
+def test_optimum_beats_circles_and_squares_up_to_the_reversal(low_re):
+    """Below 2.2 rad, short of the reversal of Δx (the search's starts reach 1.2 rad; beyond
+    the reversal a large square beats this optimum: see the next test)."""
     n, coords, _, run = low_re
     best = optimal.exact_evaluation(n, coords, optimal.to_stroke(run["coefficients"]), 1e-10)[
         "efficiency"
@@ -54,6 +83,33 @@ def test_optimum_beats_circles_and_squares(low_re):
     for a in np.linspace(0.3, 2.2, 12):
         for stroke in (strokes.circle((0, 0), a), strokes.purcell_square(a)):
             assert optimal.exact_evaluation(n, coords, stroke, 1e-9)["efficiency"] < best
+
+
+def test_best_circle_and_square_are_the_best_over_the_whole_range(low_re):
+    """The comparison's circle and square are the most efficient of their families over
+    [0.05, bound], each the exact figures of its amplitude. The square's efficiency has two
+    maxima, the higher beyond the reversal of Δx (2.97 rad at low Re, d/S 0.1227 against
+    0.0863 at 1.11 rad), where a 1-D search over the whole range stopped."""
+    n, coords, _, run = low_re
+    bound = 0.999 * np.pi
+    best = optimal.best_circle_and_square(n, coords, 1e-9, bound)
+    for name, make in (
+        ("best_circle", lambda a: strokes.circle((0, 0), a)),
+        ("best_purcell_square", strokes.purcell_square),
+    ):
+        b = best[name]
+        assert b == {
+            "amplitude": b["amplitude"],
+            **optimal.exact_evaluation(n, coords, make(b["amplitude"]), 1e-9),
+        }
+        scan = [
+            optimal.exact_evaluation(n, coords, make(a), 1e-9)["efficiency"]
+            for a in np.linspace(0.05, bound, 49)
+        ]
+        assert max(scan) <= b["efficiency"] * (1 + 1e-7), name
+    assert 1.2 < best["best_circle"]["amplitude"] < 1.4
+    assert 2.9 < best["best_purcell_square"]["amplitude"] < 3.05
+    assert best["best_purcell_square"]["efficiency"] > 0.12
 
 
 def test_reported_figures_do_not_depend_on_the_start_phase(low_re):
@@ -350,3 +406,130 @@ def test_describe_records_the_stroke_its_exact_figures_and_its_shape(low_re):
     assert d["crossed"] is False and d["pinched"] is False and d["hull_deficit"] < 1e-12
     assert d["principal_axes"]["tilt_deg"] == pytest.approx(35.0, abs=1e-10)
     assert d["principal_axes"]["aspect"] == pytest.approx(2.5, rel=1e-12)
+
+
+def _linear_height_table() -> optimal.HeightTable:
+    """DA'_x = α1 on |α_i| ≤ 1.2: negative left of α1 = 0, positive right of it."""
+    from scipy.interpolate import RectBivariateSpline
+
+    axis = np.linspace(-1.2, 1.2, 61)
+    a1 = np.meshgrid(axis, axis, indexing="ij")[0]
+    return optimal.HeightTable(
+        RectBivariateSpline(axis, axis, a1), RectBivariateSpline(axis, axis, a1**2 / 2), 1.2
+    )
+
+
+def test_region_starts_run_round_each_sign_region_in_its_sense_and_across_both():
+    """With DA'_x = α1 and |α_i| ≤ 1: one region of each sign. The starts, in order: the
+    positive one bridged to the negative one (a figure eight), the positive one alone
+    (anticlockwise: w = +1 right of α1 = 0), the two joined (the same eight), then the same
+    from the negative side (clockwise alone: w = −1 left). Each is fitted at Fourier order 3
+    and shrunk onto 10 × LIMIT_MARGIN inside the limit."""
+    bound = 1.0
+    starts = optimal.region_starts(_linear_height_table(), bound, 3)
+    probes = np.array([[0.5, 0.0], [-0.5, 0.0], [0.6, 0.7], [-0.6, -0.7]])
+    eight, right, left = [1, -1, 1, -1], [1, 0, 1, 0], [0, -1, 0, -1]
+    phi = optimal.fourier_basis(3, np.arange(512) / 512)[0]
+    windings = [optimal.winding_numbers(phi @ p.reshape(-1, 2), probes).tolist() for p in starts]
+    assert windings == [eight, right, eight, eight, left, eight]
+    for p in starts:
+        assert p.shape == (14,)
+        peak = np.max(optimal.joint_peak(p.reshape(-1, 2)))
+        assert peak == pytest.approx(bound * (1 - 10 * optimal.LIMIT_MARGIN), rel=1e-12)
+
+
+def test_region_starts_begin_from_the_largest_region_of_each_sign():
+    """DA'_x = (α1 + 0.6)(α1 − 0.3): positive in a wide strip right (α1 > 0.3) and a narrow
+    one left (α1 < −0.6), negative between (contourpy finds the narrow one first). The positive side's starts use the wide strip
+    alone; the negative side bridges to each positive strip, largest first, then to both."""
+    from scipy.interpolate import RectBivariateSpline
+
+    axis = np.linspace(-1.2, 1.2, 61)
+    a1 = np.meshgrid(axis, axis, indexing="ij")[0]
+    height = RectBivariateSpline(axis, axis, (a1 + 0.6) * (a1 - 0.3))
+    table = optimal.HeightTable(height, height, 1.2)  # region_starts reads the height only
+    starts = optimal.region_starts(table, 1.0, 3)
+    probes = np.array([[0.7, 0.0], [-0.1, 0.0], [-0.8, 0.0]])  # wide, middle, narrow
+    phi = optimal.fourier_basis(3, np.arange(512) / 512)[0]
+    windings = [optimal.winding_numbers(phi @ p.reshape(-1, 2), probes).tolist() for p in starts]
+    assert windings == [
+        [1, -1, 0],  # the wide positive strip bridged to the negative one
+        [1, 0, 0],  # the wide positive strip alone
+        [1, -1, 0],  # joined to every negative region (the one)
+        [1, -1, 0],  # the negative strip bridged to the wide positive one
+        [0, -1, 1],  # … to the narrow one
+        [0, -1, 0],  # the negative strip alone
+        [1, -1, 1],  # joined to both
+    ]
+
+
+def test_a_bridge_joins_two_loops_at_their_nearest_points():
+    a = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]])
+    b = np.array([[3.0, 0.3], [3.5, 0.3], [3.5, 0.6], [3.0, 0.6]])  # nearest: a[1], b[0]
+    expected = np.vstack([a[:2], b, b[:1], a[1:]])
+    np.testing.assert_array_equal(optimal._bridge(a, b), expected)
+    np.testing.assert_array_equal(optimal._bridge(b, a), np.vstack([b[:1], a[1:], a[:2], b]))
+
+
+def test_a_loop_is_fitted_at_uniform_arc_length_and_shrunk_into_the_limit():
+    """A 600-gon on a circle of radius R about c, started at angle 0 and run anticlockwise,
+    is the order-1 stroke c + R (cos 2πt, sin 2πt) (to the polygon's 1.4e-5 R); inside the
+    limit it is kept as fitted, beyond it scaled about the origin until its joint_peak is
+    10 × LIMIT_MARGIN inside the limit."""
+    angle = 2 * np.pi * np.arange(600) / 600
+    centre = np.array([0.1, -0.2])
+    for radius in (0.5, 3.0):
+        loop = centre + radius * np.column_stack([np.cos(angle), np.sin(angle)])
+        c = optimal._fit(loop, 3, 10.0).reshape(-1, 2)
+        expected = np.zeros((7, 2))
+        expected[0], expected[1, 0], expected[2, 1] = centre, radius, radius
+        np.testing.assert_allclose(c, expected, atol=3e-5 * radius)
+        shrunk = optimal._fit(loop, 3, 1.0).reshape(-1, 2)
+        if radius == 0.5:
+            np.testing.assert_array_equal(shrunk, c)
+        else:
+            scale = shrunk[1, 0] / c[1, 0]
+            assert 0 < scale < 1
+            np.testing.assert_allclose(shrunk, scale * c, rtol=1e-13, atol=1e-17)
+            assert np.max(optimal.joint_peak(shrunk)) == pytest.approx(0.98, rel=1e-13)
+
+
+def test_slsqp_restarts_until_it_converges_and_counts_every_iteration(monkeypatch):
+    """A run cut off at max_iter is restarted where it stopped (at most ``restarts`` runs,
+    none after one converges); the iterations reported are all the runs' together."""
+    from scipy.optimize import minimize, rosen, rosen_der
+
+    runs = []
+
+    def counting(*args, **kwargs):
+        res = minimize(*args, **kwargs)
+        runs.append((int(res.nit), bool(res.success)))
+        return res
+
+    monkeypatch.setattr(optimal, "minimize", counting)
+    local = {"jac": rosen_der, "bounds": None, "constraints": [], "max_iter": 15}
+    res = optimal._slsqp(rosen, np.array([-1.2, 1.0, 0.5]), **local)
+    assert len(runs) > 1 and [s for _, s in runs] == [False] * (len(runs) - 1) + [True]
+    assert res.success and res.nit == sum(n for n, _ in runs)
+    np.testing.assert_allclose(res.x, 1.0, atol=1e-5)
+    runs.clear()
+    res = optimal._slsqp(rosen, np.array([-1.2, 1.0, 0.5]), **local, restarts=2)
+    assert len(runs) == 2 and not res.success and res.nit == sum(n for n, _ in runs)
+
+
+def test_a_figure_eight_away_from_the_origin_is_crossed():
+    """is_crossed probes a square just larger than the curve's reach from the origin."""
+    t = np.linspace(0, 1, 512, endpoint=False)[:, None]
+    eight = np.hstack([np.sin(2 * np.pi * t), 0.5 * np.sin(4 * np.pi * t)])
+    for offset in ((0.3, 0.2), (-2.0, 1.5), (5.0, 0.0)):
+        assert optimal.is_crossed(eight + offset)
+        assert not optimal.is_crossed(
+            0.4 * np.hstack([np.cos(2 * np.pi * t), np.sin(2 * np.pi * t)]) + offset
+        )
+
+
+def test_the_hull_deficit_of_a_convex_polygon_is_zero_not_a_rounding_below_it():
+    """For a regular heptagon 1 − area/hull rounds to −2.2e-16: the deficit is clamped to 0."""
+    t = 2 * np.pi * np.arange(7) / 7
+    heptagon = 1.7 * np.column_stack([np.cos(t), np.sin(t)]) + 0.3
+    assert optimal.hull_deficit(heptagon) == 0.0
