@@ -53,9 +53,10 @@ for ax in axes:
         label=f"joint limit |α₁|, |α₂| ≤ {lim:g} rad",
     )
 fig.legend(*axes[1].get_legend_handles_labels(), loc="outside lower center", ncols=3, fontsize=8)
+circle, square = opt["comparison"]["best_circle"], opt["comparison"]["best_purcell_square"]
 fig.suptitle(
-    f"Optimal strokes — {regime_title(opt)}; best circle d/S = "
-    f"{opt['comparison']['best_circle']['efficiency']:.4f}, best Purcell square "
-    f"{opt['comparison']['best_purcell_square']['efficiency']:.4f}"
+    f"Optimal strokes — {regime_title(opt)}; best circle d/S = {circle['efficiency']:.4f} "
+    f"({circle['amplitude']:.2f} rad), best Purcell square {square['efficiency']:.4f} "
+    f"({square['amplitude']:.2f} rad)"
 )
 save(fig, snakemake.output)
