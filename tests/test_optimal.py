@@ -333,6 +333,29 @@ def test_winding_numbers_tell_repeats_from_figure_eights():
     assert is_crossed(bow) and abs(hull_deficit(bow) - 0.5) < 0.01
 
 
+@pytest.mark.parametrize("order, scale", [(1, 1.0), (3, 0.5)])
+def test_the_starts_are_clockwise_circles_and_ellipses_of_three_sizes_and_tilts(order, scale):
+    """Circles of radius 0.4, 0.8 and 1.2 and ellipses of semi-axes 1 × 0.5 at tilts ±45°
+    and 0°, all times ``scale``, centred at the origin, clockwise (+x round negative height),
+    of the first harmonic only."""
+    starts = optimal.starts(order, scale)
+    assert len(starts) == 6
+    samples = []
+    for p in starts:
+        c = p.reshape(-1, 2)
+        assert c.shape == (2 * order + 1, 2) and not c[0].any() and not c[3:].any()
+        samples.append(optimal.to_stroke(c).position(np.arange(256) / 256))
+    for loop in samples:
+        assert optimal.winding_numbers(loop, np.zeros((1, 2))).tolist() == [-1]
+    for loop, radius in zip(samples[:3], (0.4, 0.8, 1.2), strict=True):
+        np.testing.assert_allclose(np.hypot(*loop.T), radius * scale, rtol=1e-14)
+    for loop, tilt in zip(samples[3:], (45.0, -45.0, 0.0), strict=True):
+        axes = optimal.principal_axes(loop)
+        assert axes["tilt_deg"] == pytest.approx(tilt, abs=1e-10)
+        assert axes["aspect"] == pytest.approx(2.0, rel=1e-12)
+        assert np.max(np.hypot(*loop.T)) == pytest.approx(scale, rel=1e-12)
+
+
 def test_an_unknown_objective_is_refused(low_re):
     _, _, objective, _ = low_re
     with pytest.raises(ValueError, match="objective kind must be 'efficiency' or 'displacement'"):
@@ -440,8 +463,9 @@ def test_region_starts_run_round_each_sign_region_in_its_sense_and_across_both()
 
 def test_region_starts_begin_from_the_largest_region_of_each_sign():
     """DA'_x = (α1 + 0.6)(α1 − 0.3): positive in a wide strip right (α1 > 0.3) and a narrow
-    one left (α1 < −0.6), negative between (contourpy finds the narrow one first). The positive side's starts use the wide strip
-    alone; the negative side bridges to each positive strip, largest first, then to both."""
+    one left (α1 < −0.6), negative between (contourpy finds the narrow one first). The
+    positive side's starts use the wide strip alone; the negative side bridges to each
+    positive strip, largest first, then to both."""
     from scipy.interpolate import RectBivariateSpline
 
     axis = np.linspace(-1.2, 1.2, 61)
