@@ -1,5 +1,7 @@
 """Optimal strokes: exact gradients, optimality against circles and squares, symmetry."""
 
+import time
+
 import numpy as np
 import pytest
 
@@ -177,9 +179,13 @@ def test_joint_limits_are_respected(models):
     n = models["low_re"]
     coords = optimize(n, Grid(31))
     objective = optimal.StrokeObjective(n, optimal.height_table(n, coords, points=101), 2)
+    t0 = time.perf_counter()
     run = optimal.optimize_stroke(objective, "displacement", 1.2, 0.8)
+    assert 0 < run["wall_time"] <= time.perf_counter() - t0
     r = optimal.to_stroke(run["coefficients"]).position(np.linspace(0, 1, 2001))
     assert np.max(np.abs(r)) <= 1.2
+    assert all(c.shape == (5, 2) for c in [run["coefficients"], *run["candidates"]])
+    np.testing.assert_array_equal(run["candidates"][0], run["coefficients"])
 
 
 def test_a_stroke_over_the_limit_between_samples_is_scaled_onto_it():
@@ -487,6 +493,31 @@ def test_region_starts_begin_from_the_largest_region_of_each_sign():
     ]
 
 
+def test_region_starts_skip_loops_of_a_few_grid_cells():
+    """A sign region a few of the 161 × 161 grid's cells across (a disc of radius 0.012 rad
+    where DA'_x > 0, the rest negative) gives no loop of its own, nor a hole in the negative
+    region's: the one start runs clockwise round the limit."""
+    from scipy.interpolate import RectBivariateSpline
+
+    axis = np.linspace(-1.2, 1.2, 241)
+    a1, a2 = np.meshgrid(axis, axis, indexing="ij")
+    blip = 2 * np.exp(-((a1 - 0.3) ** 2 + a2**2) / (0.012**2 / np.log(2))) - 1
+    table = optimal.HeightTable(*[RectBivariateSpline(axis, axis, blip)] * 2, 1.2)
+    starts = optimal.region_starts(table, 1.0, 3)
+    assert len(starts) == 1
+    loop = optimal.fourier_basis(3, np.arange(512) / 512)[0] @ starts[0].reshape(-1, 2)
+    assert optimal.winding_numbers(loop, np.array([[0.0, 0.0], [0.3, 0.0]])).tolist() == [-1, -1]
+
+
+def test_winding_is_probed_at_the_centres_of_an_n_by_n_grid_of_cells():
+    probes = optimal._probes(1.5, 4)
+    cells = np.array([-1.125, -0.375, 0.375, 1.125])
+    np.testing.assert_array_equal(
+        probes, np.stack(np.meshgrid(cells, cells, indexing="ij"), -1).reshape(-1, 2)
+    )
+    assert optimal._probes(2.0).shape == (64 * 64, 2)
+
+
 def test_a_bridge_joins_two_loops_at_their_nearest_points():
     a = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]])
     b = np.array([[3.0, 0.3], [3.5, 0.3], [3.5, 0.6], [3.0, 0.6]])  # nearest: a[1], b[0]
@@ -545,11 +576,11 @@ def test_a_figure_eight_away_from_the_origin_is_crossed():
     """is_crossed probes a square just larger than the curve's reach from the origin."""
     t = np.linspace(0, 1, 512, endpoint=False)[:, None]
     eight = np.hstack([np.sin(2 * np.pi * t), 0.5 * np.sin(4 * np.pi * t)])
+    circle = 0.4 * np.hstack([np.cos(2 * np.pi * t), np.sin(2 * np.pi * t)])
     for offset in ((0.3, 0.2), (-2.0, 1.5), (5.0, 0.0)):
         assert optimal.is_crossed(eight + offset)
-        assert not optimal.is_crossed(
-            0.4 * np.hstack([np.cos(2 * np.pi * t), np.sin(2 * np.pi * t)]) + offset
-        )
+        assert not optimal.is_crossed(circle + offset)
+        assert not optimal.is_crossed(circle[::-1] + offset)  # clockwise: w = −1 and 0
 
 
 def test_the_hull_deficit_of_a_convex_polygon_is_zero_not_a_rounding_below_it():
