@@ -290,7 +290,8 @@ def test_displacement_search_finds_the_figure_eight_a_simple_loop_cannot_beat(mo
         RectBivariateSpline(axis, axis, a1), RectBivariateSpline(axis, axis, a1**2 / 2), 1.2
     )
     objective = optimal.StrokeObjective(models["low_re"], table, 3)
-    run = optimal.optimize_stroke(objective, "displacement", b, 0.8)
+    kind = "".join(["displace", "ment"])  # as read from a file: equal, not the same object
+    run = optimal.optimize_stroke(objective, kind, b, 0.8)
     samples = optimal.to_stroke(run["coefficients"]).position(np.arange(512) / 512)
     assert optimal.is_crossed(samples)
     assert b**3 * 1.2 < run["estimate"] < 2 * b**3
