@@ -171,10 +171,9 @@ At low Re the speed-optimal stroke reaches $d slash S = #r(so.efficiency.efficie
 #r(so.efficiency.dtheta, d: 6)) against #r(so.best_circle.efficiency, d: 4) for the best circle
 (amplitude #r(so.best_circle.amplitude, d: 2) rad) and #r(so.best_purcell_square.efficiency, d: 4)
 for the best Purcell square (#r(so.best_purcell_square.amplitude, d: 2) rad); the height-function
-estimate was #r(so.efficiency.estimate.efficiency, d: 4). #if beaten.len() > 0 [The search is a
-local one, from circles and ellipses of at most 1.2 rad: a stroke as large as the best
-#beaten.at(-1).at(0), reaching shapes where the outer links fold back over the middle one, is
-beyond it.] Its dimensionless efficiency is
+estimate was #r(so.efficiency.estimate.efficiency, d: 4). #if beaten.len() > 0 [The search is
+local, from circles and ellipses of at most 1.2 rad, and the best #beaten.at(-1).at(0)
+(#r(beaten.at(-1).at(1).amplitude, d: 2) rad) lies beyond its reach#if beaten.at(-1).at(1).amplitude > calc.pi / 2 [, in shapes where the outer links fold back over the middle one].] Its dimensionless efficiency is
 #r(so.efficiency.dimensionless_efficiency, d: 4). #if so.efficiency.pinched [It is pinched at the
 centre, like Tam and Hosoi's.] else [Unlike Tam and Hosoi's "peanut" it is convex, a rounded
 oblong (@stroke-shapes asks why).]
