@@ -55,7 +55,7 @@ def test_optimize_writes_the_frame_and_its_comparison(unequal, tmp_path):
     np.testing.assert_allclose(f["mean_orientation"], mean, atol=1e-14)
     check = json.loads(str(f["check"]))
     rms = np.sqrt(np.mean((oc.beta_x - com[..., 0]) ** 2 + (oc.beta_y - com[..., 1]) ** 2))
-    assert check["rms_beta_xy_minus_centre_of_mass"] == pytest.approx(rms / 3.0, rel=1e-12)
+    assert check["rms_beta_xy_minus_centre_of_mass"] == pytest.approx(rms / 3.0, rel=1e-12, abs=0)
     assert check["rms_centre_of_mass_offset"] == pytest.approx(
         np.sqrt(np.mean(np.sum(com**2, axis=-1))) / 3.0, rel=1e-12
     )
@@ -200,8 +200,8 @@ def test_optimal_strokes_run_each_plan(models, coords, tmp_path, capsys):
     assert 1.0 < reach["efficiency"] <= 0.999 * np.pi and reach["best_ellipse"] <= 0.999 * np.pi
     for v in objectives.values():
         est = v["estimate"]
-        assert est["efficiency"] == pytest.approx(est["dx"] / est["pathlength"], rel=1e-14)
-        assert v["efficiency"] == pytest.approx(v["distance"] / v["pathlength"], rel=1e-14)
+        assert est["efficiency"] == pytest.approx(est["dx"] / est["pathlength"], rel=1e-14, abs=0)
+        assert v["efficiency"] == pytest.approx(v["distance"] / v["pathlength"], rel=1e-14, abs=0)
     assert set(r["comparison"]) == {"best_circle", "best_purcell_square"}
     err = capsys.readouterr().err
     assert "height-function table" in err and err.count("evaluations/s") == 3

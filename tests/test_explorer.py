@@ -91,7 +91,7 @@ def test_generated_javascript_matches_the_python_model(physics, regime, custom):
     shapes = np.random.default_rng(3).uniform(-2.8, 2.8, (12, 2))
     out = _node(physics[0 if regime == "low_re" else 1], regime, q, shapes)
     expected = symbol_values(regime, resolve(regime, **q))
-    assert out["symbols"] == pytest.approx(expected, rel=1e-15)
+    assert out["symbols"] == pytest.approx(expected, rel=1e-15, abs=0)
     g = connection(regime, q).geometry(shapes[:, 0], shapes[:, 1])
     assert all(row["ok"] and row["connectionOk"] for row in out["rows"])
     for key, name in (("A", "A"), ("connection", "A"), ("dA", "dA"), ("M", "M"), ("dM", "dM")):
@@ -159,7 +159,7 @@ def test_added_mass_choice_reaches_the_javascript(physics):
     shapes = np.zeros((1, 2))
     for choice, kappa in (("paper", 1.0), ("potential_flow", np.pi / 8)):
         out = _node(physics[1], "high_re", {**q, "added_mass": choice}, shapes)
-        assert out["symbols"]["kappa"] == pytest.approx(kappa, rel=1e-15)
+        assert out["symbols"]["kappa"] == pytest.approx(kappa, rel=1e-15, abs=0)
     out = _node(physics[1], "high_re", {**q, "added_mass": "none"}, shapes)
     assert "kappa" not in out["symbols"]  # undefined: the page never offers that choice
 

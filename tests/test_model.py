@@ -267,7 +267,9 @@ def test_q1_operators_integrate_bilinear_products_exactly(points):
 
     a1, a2 = ops.points.T
     quadrature = np.sum(ops.weights * (a1 + 0.3) ** 3 * (a2 - 0.2) ** 2)
-    assert quadrature == pytest.approx(antiderivative(0.3, 3) * antiderivative(-0.2, 2), rel=1e-13)
+    assert quadrature == pytest.approx(
+        antiderivative(0.3, 3) * antiderivative(-0.2, 2), rel=1e-13, abs=0
+    )
     with pytest.raises(dataclasses.FrozenInstanceError):
         ops.weights = None
     # each map at the points themselves: a Q1 function's value and gradient, exactly (the

@@ -359,8 +359,8 @@ def test_the_starts_are_clockwise_circles_and_ellipses_of_three_sizes_and_tilts(
     for loop, tilt in zip(samples[3:], (45.0, -45.0, 0.0), strict=True):
         axes = optimal.principal_axes(loop)
         assert axes["tilt_deg"] == pytest.approx(tilt, abs=1e-10)
-        assert axes["aspect"] == pytest.approx(2.0, rel=1e-12)
-        assert np.max(np.hypot(*loop.T)) == pytest.approx(scale, rel=1e-12)
+        assert axes["aspect"] == pytest.approx(2.0, rel=1e-12, abs=0)
+        assert np.max(np.hypot(*loop.T)) == pytest.approx(scale, rel=1e-12, abs=0)
 
 
 def test_an_unknown_objective_is_refused(low_re):
@@ -396,13 +396,13 @@ def test_principal_axes_of_an_ellipse(semi_axes, tilt, major_tilt):
     tilt and the ratio of the semi-axes, wherever the ellipse is centred."""
     axes = optimal.principal_axes(_ellipse((0.5, -0.2), semi_axes, tilt))
     assert axes["tilt_deg"] == pytest.approx(major_tilt, abs=1e-10)
-    assert axes["aspect"] == pytest.approx(1.3 / 0.4, rel=1e-12)
+    assert axes["aspect"] == pytest.approx(1.3 / 0.4, rel=1e-12, abs=0)
 
 
 def test_principal_axes_along_the_second_axis_is_at_plus_or_minus_90():
     axes = optimal.principal_axes(_ellipse((0.0, 0.0), (1.3, 0.4), 90.0))
     assert abs(axes["tilt_deg"]) == pytest.approx(90.0, abs=1e-10)
-    assert axes["aspect"] == pytest.approx(1.3 / 0.4, rel=1e-12)
+    assert axes["aspect"] == pytest.approx(1.3 / 0.4, rel=1e-12, abs=0)
 
 
 def test_describe_records_the_stroke_its_exact_figures_and_its_shape(low_re):
@@ -427,7 +427,7 @@ def test_describe_records_the_stroke_its_exact_figures_and_its_shape(low_re):
     t = np.arange(8192) / 8192
     v, m = stroke.velocity(t), n.metric(*stroke.position(t).T)
     length = np.mean(np.sqrt(np.einsum("ni,nij,nj->n", v, m, v)))
-    assert d["pathlength"] == pytest.approx(length, rel=1e-12)
+    assert d["pathlength"] == pytest.approx(length, rel=1e-12, abs=0)
     assert d["efficiency"] == d["distance"] / d["pathlength"]
     assert d["dimensionless_efficiency"] == 3.0 * d["efficiency"] ** 2
     assert (d["estimate"], d["iterations"], d["wall_time"]) == (estimate, 17, 2.5)
@@ -435,7 +435,7 @@ def test_describe_records_the_stroke_its_exact_figures_and_its_shape(low_re):
     np.testing.assert_array_equal(samples, stroke.position(np.arange(256) / 256))
     assert d["crossed"] is False and d["pinched"] is False and d["hull_deficit"] < 1e-12
     assert d["principal_axes"]["tilt_deg"] == pytest.approx(35.0, abs=1e-10)
-    assert d["principal_axes"]["aspect"] == pytest.approx(2.5, rel=1e-12)
+    assert d["principal_axes"]["aspect"] == pytest.approx(2.5, rel=1e-12, abs=0)
 
 
 def _linear_height_table() -> optimal.HeightTable:
@@ -465,7 +465,7 @@ def test_region_starts_run_round_each_sign_region_in_its_sense_and_across_both()
     for p in starts:
         assert p.shape == (14,)
         peak = np.max(optimal.joint_peak(p.reshape(-1, 2)))
-        assert peak == pytest.approx(bound * (1 - 10 * optimal.LIMIT_MARGIN), rel=1e-12)
+        assert peak == pytest.approx(bound * (1 - 10 * optimal.LIMIT_MARGIN), rel=1e-12, abs=0)
 
 
 def test_region_starts_begin_from_the_largest_region_of_each_sign():
@@ -547,7 +547,7 @@ def test_a_loop_is_fitted_at_uniform_arc_length_and_shrunk_into_the_limit():
             scale = shrunk[1, 0] / c[1, 0]
             assert 0 < scale < 1
             np.testing.assert_allclose(shrunk, scale * c, rtol=1e-13, atol=1e-17)
-            assert np.max(optimal.joint_peak(shrunk)) == pytest.approx(0.98, rel=1e-13)
+            assert np.max(optimal.joint_peak(shrunk)) == pytest.approx(0.98, rel=1e-13, abs=0)
 
 
 def test_slsqp_restarts_until_it_converges_and_counts_every_iteration(monkeypatch):

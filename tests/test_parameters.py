@@ -267,10 +267,11 @@ def test_structure_names_the_derivation():
 
 @pytest.mark.parametrize("regime", ["low_re", "high_re"])
 def test_link_lengths_add_up_to_the_swimmer(regime):
-    assert link_half_lengths(regime, {}) == pytest.approx((1 / 6,) * 3, rel=1e-15)
+    assert link_half_lengths(regime, {}) == pytest.approx((1 / 6,) * 3, rel=1e-15, abs=0)
     outer, middle, outer_again = link_half_lengths(regime, {"link_ratio": 3, "length": 3})
-    assert (outer, middle) == pytest.approx((9 / 14, 3 / 14), rel=1e-15) and outer_again == outer
-    assert 2 * (outer + middle + outer_again) == pytest.approx(3, rel=1e-15)
+    assert (outer, middle) == pytest.approx((9 / 14, 3 / 14), rel=1e-15, abs=0)
+    assert outer_again == outer
+    assert 2 * (outer + middle + outer_again) == pytest.approx(3, rel=1e-15, abs=0)
 
 
 def test_high_re_symbols():
@@ -283,7 +284,7 @@ def test_high_re_symbols():
     for added, kappa in kappas.items():
         assert symbol_values("high_re", resolve("high_re", added_mass=added))["kappa"] == kappa
     v = symbol_values("high_re", resolve("high_re", hydrodynamics="coupled", aspect_ratio=4))
-    assert (v["a"], v["b"]) == pytest.approx((0.95 / 6, 0.95 / 24), rel=1e-15)
+    assert (v["a"], v["b"]) == pytest.approx((0.95 / 6, 0.95 / 24), rel=1e-15, abs=0)
     v = symbol_values("low_re", resolve("low_re", drag_coefficient=3, drag_ratio=5))
     assert (v["k"], v["r"]) == (6, 5)
 

@@ -327,11 +327,13 @@ def test_table_and_optima_of_known_points(tmp_path):
         o = found[(r, "purcell_peak_dx")]
         curve = _skewed_peak(lam, top)
         exact = study.optimum(lam, curve)
-        assert o["argmax"] == pytest.approx(exact["argmax"], rel=1e-12)
-        assert o["max"] == pytest.approx(exact["max"], rel=1e-12)
+        assert o["argmax"] == pytest.approx(exact["argmax"], rel=1e-12, abs=0)
+        assert o["max"] == pytest.approx(exact["max"], rel=1e-12, abs=0)
         assert o["relative_accuracy"] == pytest.approx(exact["relative_accuracy"], rel=1e-12, abs=0)
         assert o["sampled_argmax"] == lam[np.argmax(curve)] and o["at_default"] == curve[2]
-        assert o["gain_over_default"] == pytest.approx(exact["max"] / curve[2] - 1, rel=1e-12)
+        assert o["gain_over_default"] == pytest.approx(
+            exact["max"] / curve[2] - 1, rel=1e-12, abs=0
+        )
     rising = found[(2.0, "efficient_stroke_d_over_s")]
     assert (rising["argmax"], rising["relative_accuracy"]) == (None, None)
     assert (rising["sampled_argmax"], rising["max"], rising["at_default"]) == (
@@ -339,7 +341,7 @@ def test_table_and_optima_of_known_points(tmp_path):
         0.3,
         0.1,
     )
-    assert rising["gain_over_default"] == pytest.approx(2.0, rel=1e-12)
+    assert rising["gain_over_default"] == pytest.approx(2.0, rel=1e-12, abs=0)
     gap = found[(2.0, "max_displacement_distance")]
     assert (gap["argmax"], gap["sampled_argmax"], gap["max"]) == (None, 0.8, 1.0)
     assert (gap["at_default"], gap["gain_over_default"]) == (None, None)
@@ -513,8 +515,8 @@ def test_optimum_is_the_parabolas_vertex_and_its_accuracy_the_cubics_distance():
             assert u0 < best < u2
             distances.append(abs(np.exp(best - vertex) - 1))
         found = study.optimum(LAMBDAS, y)
-        assert found["argmax"] == pytest.approx(np.exp(vertex), rel=1e-12)
-        assert found["max"] == pytest.approx(height, rel=1e-12)
+        assert found["argmax"] == pytest.approx(np.exp(vertex), rel=1e-12, abs=0)
+        assert found["max"] == pytest.approx(height, rel=1e-12, abs=0)
         grid = (u2 - u0) / 2000  # the finder's search spacing: it is off by half of it at most
         assert found["relative_accuracy"] == pytest.approx(max(distances), abs=0.55 * grid)
         assert len(distances) == (1 if peak in (1, 4) else 2)
