@@ -66,6 +66,15 @@ def test_gradient_matches_finite_differences(low_re):
         assert (up[1] - down[1]) / (2 * h) == pytest.approx(gs[i], abs=1e-7)
 
 
+def test_each_call_of_the_objective_counts_one_evaluation(low_re):
+    _, _, objective, _ = low_re
+    p, before = optimal.starts(3, 1.0)[0], objective.evaluations
+    objective.displacement(p)
+    assert objective.evaluations == before + 1
+    objective.evaluate(p)  # Δx with S: one evaluation
+    assert objective.evaluations == before + 2
+
+
 def test_estimate_matches_exact_integration_closely(low_re):
     n, coords, objective, run = low_re
     stroke = optimal.to_stroke(run["coefficients"])
@@ -180,7 +189,7 @@ def test_joint_limits_are_respected(models):
     coords = optimize(n, Grid(31))
     objective = optimal.StrokeObjective(n, optimal.height_table(n, coords, points=101), 2)
     t0 = time.perf_counter()
-    run = optimal.optimize_stroke(objective, "displacement", 1.2, 0.8)
+    run = optimal.optimize_stroke(objective, "displacement", 1.2)  # starts' scale: 1.2/1.5
     assert 0 < run["wall_time"] <= time.perf_counter() - t0
     r = optimal.to_stroke(run["coefficients"]).position(np.linspace(0, 1, 2001))
     assert np.max(np.abs(r)) <= 1.2
