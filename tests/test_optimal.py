@@ -67,7 +67,8 @@ def test_gradient_matches_finite_differences(low_re):
 
 
 def test_each_call_of_the_objective_counts_one_evaluation(low_re):
-    _, _, objective, _ = low_re
+    n, _, objective, _ = low_re
+    assert optimal.StrokeObjective(n, objective.table, 2).evaluations == 0
     p, before = optimal.starts(3, 1.0)[0], objective.evaluations
     objective.displacement(p)
     assert objective.evaluations == before + 1
