@@ -19,9 +19,9 @@
 #let r(x, d: 3) = str(calc.round(x, digits: d))
 #let pct(x) = str(calc.round(100 * x, digits: 2)) + " %"
 // the circle and Purcell square that beat the low-Re speed-optimal stroke, if any (name, record)
-#let beaten = (("circle", S.low_re.best_circle), ("Purcell square", S.low_re.best_purcell_square)).filter(
-  b => b.at(1).efficiency >= S.low_re.efficiency.efficiency,
-)
+#let families = (("circle", S.low_re.best_circle), ("Purcell square", S.low_re.best_purcell_square))
+#let beaten = families.filter(b => b.at(1).efficiency >= S.low_re.efficiency.efficiency)
+#let unbeaten = families.filter(b => b.at(1).efficiency < S.low_re.efficiency.efficiency)
 #let sci(x) = {
   let e = calc.floor(calc.log(x, base: 10) + 1e-9)
   let m = calc.round(x / calc.pow(10.0, e), digits: 2)
@@ -57,7 +57,7 @@
   #pct(low.max_rel_error_bvi_original) and #pct(high.max_rel_error_bvi_original) in the
   original coordinates. The speed-optimal low-Re stroke, computed from the height functions and
 checked by exact integration, #if beaten.len() == 0 [beats every circle and Purcell square.] else [beats
-#if beaten.len() == 1 [every #beaten.at(0).at(0) but not the best] else [neither the best circle nor the best]
+#if beaten.len() == 1 [every #unbeaten.at(0).at(0) but not the best] else [neither the best circle nor the best]
 #beaten.at(-1).at(0), whose amplitude of #r(beaten.at(-1).at(1).amplitude, d: 2) rad lies beyond the
 search's starts.]
 ]

@@ -348,6 +348,7 @@ def test_winding_numbers_tell_repeats_from_figure_eights():
     # a bow tie: two triangles of area 1 each in a hull of area 4 (the grid count: ~1 %)
     bow = np.array([[-1.0, -1.0], [1.0, 1.0], [1.0, -1.0], [-1.0, 1.0]])
     assert is_crossed(bow) and abs(hull_deficit(bow) - 0.5) < 0.01
+    assert abs(hull_deficit(1.5 * bow) - 0.5) < 0.01  # the grid spans the curve's reach
 
 
 @pytest.mark.parametrize("order, scale", [(1, 1.0), (3, 0.5)])
