@@ -11,15 +11,22 @@ command (`python -m pytest -x -q` and the --tests arguments, default the fast su
 derivations the unmutated run makes are reused by every mutant outside derivation/), and
 prints each survivor with its operator, line, source and mutated source. cosmic-ray mutates the
 file in place and restores it after each mutant: do not edit or commit while it runs.
+
+With --session PATH the session is kept in PATH (and its test command and pytest cache beside
+it); a later run with the same PATH resumes its mutants not yet run, with the test command it
+was made with, provided the module is byte for byte the one it was made for. A run stopped
+by a signal can leave the mutant it was running in the file: `git checkout` it before resuming.
 """
 
 import argparse
+import hashlib
 import random
 import shlex
 import subprocess
 import sys
 import tempfile
 import time
+import tomllib
 from pathlib import Path
 
 from cosmic_ray.work_db import WorkDB, use_db
@@ -31,12 +38,14 @@ REPO = Path(__file__).resolve().parents[1]
 COSMIC_RAY = [sys.executable, "-c", "import sys; from cosmic_ray.cli import main; sys.exit(main())"]
 
 
-def _progress(session: Path, skipped: int) -> tuple[int, int]:
-    """(done, survived) of the sampled mutants, read from cosmic-ray's session."""
+def _tally(session: Path) -> tuple[int, int, int]:
+    """(sampled, done, survived) mutants of cosmic-ray's session (the rest are skipped)."""
     with use_db(str(session), WorkDB.Mode.open) as db:
         results = [r for _, r in db.completed_work_items]
-    survived = sum(r.test_outcome == TestOutcome.SURVIVED for r in results)
-    return len(results) - skipped, survived
+        pending = sum(1 for _ in db.pending_work_items)
+    ran = [r for r in results if r.worker_outcome != WorkerOutcome.SKIPPED]
+    survived = sum(r.test_outcome == TestOutcome.SURVIVED for r in ran)
+    return len(ran) + pending, len(ran), survived
 
 
 def main() -> None:
@@ -47,6 +56,7 @@ def main() -> None:
     p.add_argument("--lines", default="1-", help="A-B, A- or A, comma-separated: those lines only")
     p.add_argument("--tests", default="tests -m 'not slow'", help="pytest arguments")
     p.add_argument("--timeout", type=float, default=300.0, help="seconds per mutant")
+    p.add_argument("--session", type=Path, help="keep the session here; resume it if it exists")
     args = p.parse_args()
     try:
         wanted = line_filter(args.lines)
@@ -56,47 +66,64 @@ def main() -> None:
     if not module.is_file() or module.suffix != ".py":
         sys.exit(f"{args.module}: not a Python file of this repository")
     with tempfile.TemporaryDirectory() as tmp:
-        # pytest's cache in the run's own folder: the unmutated run derives into it, mutants of
-        # other stages reuse that, and a mutated derivation (a new cache key) costs its own
-        command = (
-            f"{shlex.quote(sys.executable)} -m pytest -x -q"
-            f" -o cache_dir={shlex.quote(str(Path(tmp) / 'pytest-cache'))} {args.tests}"
-        )
+        session = args.session.resolve() if args.session else Path(tmp) / "session.sqlite"
+        config, stamp = session.with_suffix(".toml"), session.with_suffix(".sha256")
+        digest = hashlib.sha256(module.read_bytes()).hexdigest()
+        resume = session.exists()
+        if resume:
+            if not stamp.is_file() or stamp.read_text() != digest:
+                sys.exit(
+                    f"{session} was made for another version of {args.module}: its mutants'"
+                    " positions would be wrong (start a new session)"
+                )
+            command = tomllib.loads(config.read_text())["cosmic-ray"]["test-command"]
+        else:
+            # pytest's cache beside the session: the unmutated run derives into it, mutants of
+            # other stages reuse that, and a mutated derivation (a new cache key) costs its own
+            cache = session.with_suffix(".pytest-cache")
+            command = (
+                f"{shlex.quote(sys.executable)} -m pytest -x -q"
+                f" -o cache_dir={shlex.quote(str(cache))} {args.tests}"
+            )
         if subprocess.run(command, shell=True, cwd=REPO, capture_output=True).returncode:
             sys.exit(f"the unmutated tests fail: {command}")
-        config, session = Path(tmp) / "cosmic-ray.toml", Path(tmp) / "session.sqlite"
-        config.write_text(
-            "[cosmic-ray]\n"
-            f"module-path = {str(module)!r}\n"
-            f"timeout = {args.timeout}\n"
-            "excluded-modules = []\n"
-            f"test-command = {command!r}\n"
-            "[cosmic-ray.distributor]\n"
-            'name = "local"\n'
-        )
-        subprocess.run([*COSMIC_RAY, "init", str(config), str(session)], cwd=REPO, check=True)
-        with use_db(str(session), WorkDB.Mode.open) as db:
-            items = list(db.pending_work_items)
-            asked = [k for k, it in enumerate(items) if wanted(it.mutations[0].start_pos[0])]
-            keep = set(random.Random(args.seed).sample(asked, min(args.sample, len(asked))))
-            skipped = WorkResult(output="not sampled", worker_outcome=WorkerOutcome.SKIPPED)
-            db.set_multiple_results(
-                [it.job_id for k, it in enumerate(items) if k not in keep], skipped
+        if not resume:
+            config.write_text(
+                "[cosmic-ray]\n"
+                f"module-path = {str(module)!r}\n"
+                f"timeout = {args.timeout}\n"
+                "excluded-modules = []\n"
+                f"test-command = {command!r}\n"
+                "[cosmic-ray.distributor]\n"
+                'name = "local"\n'
             )
-        print(
-            f"{module.relative_to(REPO)}: {len(items)} mutants, {len(asked)} on the lines asked"
-            f" for, running {len(keep)}",
-            flush=True,
-        )
+            subprocess.run([*COSMIC_RAY, "init", str(config), str(session)], cwd=REPO, check=True)
+            stamp.write_text(digest)
+            with use_db(str(session), WorkDB.Mode.open) as db:
+                items = list(db.pending_work_items)
+                asked = [k for k, it in enumerate(items) if wanted(it.mutations[0].start_pos[0])]
+                keep = set(random.Random(args.seed).sample(asked, min(args.sample, len(asked))))
+                skipped = WorkResult(output="not sampled", worker_outcome=WorkerOutcome.SKIPPED)
+                db.set_multiple_results(
+                    [it.job_id for k, it in enumerate(items) if k not in keep], skipped
+                )
+            print(
+                f"{module.relative_to(REPO)}: {len(items)} mutants, {len(asked)} on the lines"
+                f" asked for, running {len(keep)}",
+                flush=True,
+            )
+        else:
+            sampled, done, _ = _tally(session)
+            print(f"{session}: resuming, {sampled - done} of {sampled} mutants left", flush=True)
         run = subprocess.Popen([*COSMIC_RAY, "exec", str(config), str(session)], cwd=REPO)
         while run.poll() is None:
             time.sleep(30)
             try:  # cosmic-ray writes the session meanwhile: a read may find it locked
-                done, survived = _progress(session, len(items) - len(keep))
+                sampled, done, survived = _tally(session)
             except OperationalError as e:
                 print(f"  (progress not read this time: {e.orig})", flush=True)
                 continue
-            print(f"  {done} of {len(keep)} done, {survived} survived", flush=True)
+            print(f"  {done} of {sampled} done, {survived} survived", flush=True)
         if run.returncode:
             sys.exit(f"cosmic-ray exec failed ({run.returncode})")
         lines = module.read_text().splitlines()
