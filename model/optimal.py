@@ -123,6 +123,11 @@ class StrokeObjective:
         g_s = w * (self.dphi.T @ (mv / speed[:, None]) + 0.5 * self.phi.T @ (dm / speed[:, None]))
         return dx_est, s, g_dx, g_s.ravel()
 
+    def efficiency(self, p: np.ndarray):
+        """(Δx_est/S, its gradient) with p flattened (2·order + 1, 2)."""
+        dx, s, gdx, gs = self.evaluate(p)
+        return dx / s, (gdx * s - dx * gs) / s**2
+
     def joint_limit(self, bound: float):
         """Linear constraints bound ∓ r(t_k) ≥ 0 at every other time node, as an SLSQP dict.
 
@@ -196,8 +201,8 @@ def optimize_stroke(
         if kind == "displacement":
             dx, gdx = objective.displacement(p)
             return -dx, -gdx
-        dx, s, gdx, gs = objective.evaluate(p)
-        return -dx / s, -(gdx * s - dx * gs) / s**2
+        ratio, gradient = objective.efficiency(p)
+        return -ratio, -gradient
 
     t0 = time.perf_counter()
     # any stroke with |r| ≤ bound has |c₀| ≤ bound and |aₖ|, |bₖ| ≤ 2·bound: valid box bounds
@@ -437,9 +442,10 @@ def is_pinched(samples: np.ndarray) -> bool:
 def principal_axes(samples: np.ndarray) -> dict:
     """Orientation of the major axis (deg from the α1 axis, in [−90, 90]; ±90 is the α2 axis)
     and aspect ratio (major/minor, ≥ 1) of a closed curve's samples, from their covariance C:
-    tilt = ½ atan2(2 C₁₂, C₁₁ − C₂₂), aspect = √(λ_max/λ_min)."""
+    tilt = ½ atan2(2 C₁₂, C₁₁ − C₂₂), aspect = √(λ_max/λ_min) (both scale-free: C is the
+    scatter matrix, not divided by the sample count)."""
     c = samples - samples.mean(axis=0)
-    cov = c.T @ c / len(c)
+    cov = c.T @ c
     small, large = np.linalg.eigvalsh(cov)
     tilt = 0.5 * np.arctan2(2 * cov[0, 1], cov[0, 0] - cov[1, 1])
     return {"tilt_deg": float(np.degrees(tilt)), "aspect": float(np.sqrt(large / small))}

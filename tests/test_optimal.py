@@ -47,16 +47,13 @@ def test_height_table_holds_the_total_x_height_and_its_primitive(low_re):
         assert table.primitive.ev(a1, a2, dx=1) == pytest.approx(h, abs=1e-4 * top)
 
 
-def efficiency(objective, p):
-    dx, s, _, _ = objective.evaluate(p)
-    return dx / s
-
-
-def test_gradient_matches_finite_differences(low_re):
+def test_gradients_match_finite_differences(low_re):
     _, _, objective, _ = low_re
     rng = np.random.default_rng(4)
     p = optimal.starts(3, 1.0)[4] + 0.05 * rng.normal(size=14)
     dx, s, gdx, gs = objective.evaluate(p)
+    efficiency, gradient = objective.efficiency(p)
+    assert efficiency == dx / s
     h = 1e-6
     for i in range(len(p)):
         e = np.zeros_like(p)
@@ -64,6 +61,8 @@ def test_gradient_matches_finite_differences(low_re):
         up, down = objective.evaluate(p + e), objective.evaluate(p - e)
         assert (up[0] - down[0]) / (2 * h) == pytest.approx(gdx[i], abs=1e-7)
         assert (up[1] - down[1]) / (2 * h) == pytest.approx(gs[i], abs=1e-7)
+        ratio = (objective.efficiency(p + e)[0] - objective.efficiency(p - e)[0]) / (2 * h)
+        assert ratio == pytest.approx(gradient[i], abs=1e-8)
 
 
 def test_each_call_of_the_objective_counts_one_evaluation(low_re):
@@ -145,12 +144,12 @@ def test_reported_figures_do_not_depend_on_the_start_phase(low_re):
 def test_local_optimality(low_re):
     _, _, objective, run = low_re
     p = run["coefficients"].ravel()
-    f0 = efficiency(objective, p)
+    f0 = objective.efficiency(p)[0]
     for i in range(len(p)):
         for eps in (1e-3, -1e-3):
             q = p.copy()
             q[i] += eps
-            assert efficiency(objective, q) <= f0 + 1e-9
+            assert objective.efficiency(q)[0] <= f0 + 1e-9
 
 
 def test_time_reversal_and_symmetry(low_re):
@@ -196,6 +195,23 @@ def test_joint_limits_are_respected(models):
     assert np.max(np.abs(r)) <= 1.2
     assert all(c.shape == (5, 2) for c in [run["coefficients"], *run["candidates"]])
     np.testing.assert_array_equal(run["candidates"][0], run["coefficients"])
+
+
+def test_the_joint_constraint_holds_each_angle_inside_the_limit_at_every_other_node(low_re):
+    """SLSQP's linear constraint: bound (1 − LIMIT_MARGIN) ∓ α_i(t_k) ≥ 0 at the 128 nodes
+    t_k = 2k/N_T, for α1 then α2, with the matrix as its exact Jacobian."""
+    _, _, objective, _ = low_re
+    bound, p = 1.3, optimal.starts(3, 1.0)[4] + 0.1
+    limit = objective.joint_limit(bound)
+    assert limit["type"] == "ineq"
+    t = 2 * np.arange(optimal.N_T // 2) / optimal.N_T
+    r = optimal.to_stroke(p.reshape(-1, 2)).position(t)
+    inner = bound * (1 - optimal.LIMIT_MARGIN)
+    expected = np.concatenate([inner - r[:, 0], inner + r[:, 0], inner - r[:, 1], inner + r[:, 1]])
+    np.testing.assert_allclose(limit["fun"](p), expected, rtol=0, atol=1e-14)
+    jac = limit["jac"](p)
+    np.testing.assert_allclose(jac @ p, expected - inner, rtol=0, atol=1e-14)
+    assert jac.shape == (4 * len(t), len(p))
 
 
 def test_a_stroke_over_the_limit_between_samples_is_scaled_onto_it():
@@ -582,6 +598,9 @@ def test_slsqp_restarts_until_it_converges_and_counts_every_iteration(monkeypatc
     runs.clear()
     res = optimal._slsqp(rosen, np.array([-1.2, 1.0, 0.5]), **local, restarts=2)
     assert len(runs) == 2 and not res.success and res.nit == sum(n for n, _ in runs)
+    runs.clear()
+    optimal._slsqp(rosen, np.array([-1.2, 1.0, 0.5]), **{**local, "max_iter": 2})
+    assert len(runs) == 5  # by default
 
 
 def test_a_figure_eight_away_from_the_origin_is_crossed():
