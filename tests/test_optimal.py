@@ -390,6 +390,23 @@ def test_the_starts_are_clockwise_circles_and_ellipses_of_three_sizes_and_tilts(
         assert np.max(np.hypot(*loop.T)) == pytest.approx(scale, rel=1e-12, abs=0)
 
 
+def test_the_towing_coefficient_is_the_straight_swimmers_longitudinal_resistance():
+    """c_tow: at low Re the longitudinal drag per unit length times the length; at high Re the
+    links' masses ρ_b π a b plus their longitudinal added masses ρ π b² (three ellipses of
+    semi-axes a = L, b = a / aspect ratio)."""
+    from swimgeom.model.connection import connection
+
+    low = {"length": 1.5, "drag_coefficient": 0.7, "drag_ratio": 3.0, "link_ratio": 1.4}
+    assert optimal.towing_coefficient(connection("low_re", low)) == pytest.approx(
+        0.7 * 1.5, rel=1e-14, abs=0
+    )
+    high = {"length": 1.5, "fluid_density": 2.0, "body_density": 3.0, "aspect_ratio": 5.0}
+    a, b = 1.5 / 6, 1.5 / 6 / 5
+    assert optimal.towing_coefficient(connection("high_re", high)) == pytest.approx(
+        3 * (3.0 * np.pi * a * b + 2.0 * np.pi * b**2), rel=1e-14, abs=0
+    )
+
+
 def test_an_unknown_objective_is_refused(low_re):
     _, _, objective, _ = low_re
     with pytest.raises(ValueError, match="objective kind must be 'efficiency' or 'displacement'"):
