@@ -205,13 +205,10 @@ def optimize_stroke(
         return -ratio, -gradient
 
     t0 = time.perf_counter()
-    # any stroke with |r| ≤ bound has |c₀| ≤ bound and |aₖ|, |bₖ| ≤ 2·bound: valid box bounds
-    n_coef = 2 * objective.order + 1
-    box = [(-bound, bound)] * 2 + [(-2 * bound, 2 * bound)] * (2 * n_coef - 2)
     local = {
         "method": _slsqp,
         "jac": True,
-        "bounds": box,
+        "bounds": coefficient_box(objective.order, bound),
         "constraints": [objective.joint_limit(bound)],
         "options": {"max_iter": max_iter},
     }
@@ -247,6 +244,13 @@ def optimize_stroke(
         "wall_time": time.perf_counter() - t0,
         "evaluations": objective.evaluations,
     }
+
+
+def coefficient_box(order: int, bound: float) -> list[tuple[float, float]]:
+    """SLSQP's box bounds on the flattened coefficients (rows 1, cos 2πt, sin 2πt, …; columns
+    α1, α2): a stroke with |α_i(t)| ≤ bound has |c₀| ≤ bound and |aₖ|, |bₖ| ≤ 2·bound. Valid,
+    if loose: the largest is 4/π·bound, the first harmonic of a square wave."""
+    return [(-bound, bound)] * 2 + [(-2 * bound, 2 * bound)] * (4 * order)
 
 
 def onto_limit(p: np.ndarray, bound: float) -> np.ndarray:

@@ -214,6 +214,27 @@ def test_the_joint_constraint_holds_each_angle_inside_the_limit_at_every_other_n
     assert jac.shape == (4 * len(t), len(p))
 
 
+@pytest.mark.parametrize("bound", [0.5, 1.5, 3.0])
+def test_the_coefficient_box_holds_every_stroke_within_the_limit(bound):
+    """The box SLSQP searches holds each coefficient of any stroke with |α_i| ≤ bound: the
+    mean to ±bound, the harmonics to ±2·bound, which the square wave bound·sign(cos 2πkt)
+    (first harmonic 4/π·bound) and random strokes scaled onto the limit respect."""
+    order = 3
+    box = np.array(optimal.coefficient_box(order, bound))
+    assert box.shape == (2 * (2 * order + 1), 2)
+    np.testing.assert_array_equal(box[:2], [[-bound, bound]] * 2)
+    np.testing.assert_array_equal(box[2:], [[-2 * bound, 2 * bound]] * (4 * order))
+    t = np.arange(4096) / 4096
+    phi = optimal.fourier_basis(order, t)[0]
+    square = bound * np.sign(np.cos(2 * np.pi * t))
+    c = np.linalg.lstsq(phi, np.column_stack([square, -square]), rcond=None)[0]
+    assert np.max(np.abs(c[1:])) == pytest.approx(4 / np.pi * bound, rel=1e-3)
+    rng = np.random.default_rng(6)
+    for p in [c.ravel()] + [rng.normal(size=2 * (2 * order + 1)) for _ in range(20)]:
+        q = p * bound / np.max(optimal.joint_peak(p.reshape(-1, 2)))  # onto the limit
+        assert np.all((box[:, 0] <= q) & (q <= box[:, 1]))
+
+
 def test_a_stroke_over_the_limit_between_samples_is_scaled_onto_it():
     """The joint constraint binds only at the optimizer's nodes: a stroke that overshoots
     between them is scaled onto the limit (checked on a far finer sampling), not lost."""
@@ -407,6 +428,37 @@ def test_the_towing_coefficient_is_the_straight_swimmers_longitudinal_resistance
     )
 
 
+def test_a_search_counts_every_starts_iterations_from_starts_of_the_default_scale(
+    models, monkeypatch
+):
+    """``iterations`` is the sum over the starts of each local search's SLSQP iterations;
+    without a scale the starts are sized min(1, bound/1.5)."""
+    from scipy.optimize import minimize
+
+    iterations, scales = [], []
+
+    def counting(fun, x0, **kwargs):
+        res = minimize(fun, x0, **kwargs)
+        if callable(kwargs.get("method")):  # a start's search (_slsqp), not its restarts
+            iterations.append(int(res.nit))
+        return res
+
+    def recording(order, scale, starts=optimal.starts):
+        scales.append(scale)
+        return starts(order, scale)
+
+    monkeypatch.setattr(optimal, "minimize", counting)
+    monkeypatch.setattr(optimal, "starts", recording)
+    table = _linear_height_table(2.0)
+    objective = optimal.StrokeObjective(models["low_re"], table, 2)
+    for bound, scale in ((1.2, 0.8), (1.8, 1.0)):
+        iterations.clear()
+        run = optimal.optimize_stroke(objective, "displacement", bound)
+        assert scales[-1] == pytest.approx(scale, rel=1e-15, abs=0)
+        assert len(iterations) == 6 + len(optimal.region_starts(table, bound, 2))
+        assert run["iterations"] == sum(iterations) > 0
+
+
 def test_an_unknown_objective_is_refused(low_re):
     _, _, objective, _ = low_re
     with pytest.raises(ValueError, match="objective kind must be 'efficiency' or 'displacement'"):
@@ -482,14 +534,16 @@ def test_describe_records_the_stroke_its_exact_figures_and_its_shape(low_re):
     assert d["principal_axes"]["aspect"] == pytest.approx(2.5, rel=1e-12, abs=0)
 
 
-def _linear_height_table() -> optimal.HeightTable:
-    """DA'_x = α1 on |α_i| ≤ 1.2: negative left of α1 = 0, positive right of it."""
+def _linear_height_table(half_width: float = 1.2) -> optimal.HeightTable:
+    """DA'_x = α1 on |α_i| ≤ half_width: negative left of α1 = 0, positive right of it."""
     from scipy.interpolate import RectBivariateSpline
 
-    axis = np.linspace(-1.2, 1.2, 61)
+    axis = np.linspace(-half_width, half_width, 61)
     a1 = np.meshgrid(axis, axis, indexing="ij")[0]
     return optimal.HeightTable(
-        RectBivariateSpline(axis, axis, a1), RectBivariateSpline(axis, axis, a1**2 / 2), 1.2
+        RectBivariateSpline(axis, axis, a1),
+        RectBivariateSpline(axis, axis, a1**2 / 2),
+        half_width,
     )
 
 
