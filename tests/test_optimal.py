@@ -190,7 +190,8 @@ def test_joint_limits_are_respected(models):
     objective = optimal.StrokeObjective(n, optimal.height_table(n, coords, points=101), 2)
     t0 = time.perf_counter()
     run = optimal.optimize_stroke(objective, "displacement", 1.2)  # starts' scale: 1.2/1.5
-    assert 0 < run["wall_time"] <= time.perf_counter() - t0
+    elapsed = time.perf_counter() - t0
+    assert 0.99 * elapsed - 1e-3 < run["wall_time"] <= elapsed  # all of it but the call
     r = optimal.to_stroke(run["coefficients"]).position(np.linspace(0, 1, 2001))
     assert np.max(np.abs(r)) <= 1.2
     assert all(c.shape == (5, 2) for c in [run["coefficients"], *run["candidates"]])
