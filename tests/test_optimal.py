@@ -11,21 +11,48 @@ from swimgeom.model.fields import Grid
 
 
 @pytest.fixture(scope="module")
-def low_re(models):
+def low_re_objective(models):
+    """(model, optimized coordinates, order-3 objective) of the default low-Re swimmer."""
     n = models["low_re"]
     coords = optimize(n, Grid(31))
     table = optimal.height_table(n, coords, points=101)
-    objective = optimal.StrokeObjective(n, table, 3)
-    run = optimal.optimize_stroke(objective, "efficiency", np.pi, 1.0)
-    return n, coords, objective, run
+    return n, coords, optimal.StrokeObjective(n, table, 3)
 
 
-def test_height_table_holds_the_total_x_height_and_its_primitive(low_re):
+@pytest.fixture(scope="module")
+def low_re(low_re_objective):
+    """… and its most efficient stroke within ±π (a search: the tests that need none use
+    low_re_objective, so a broken objective fails them before any search runs)."""
+    n, coords, objective = low_re_objective
+    return n, coords, objective, optimal.optimize_stroke(objective, "efficiency", np.pi, 1.0)
+
+
+def test_the_objective_is_the_tables_line_integral_and_the_metric_length(low_re_objective):
+    """For a fixed stroke of order 3: Δx_est = ∮ P dα2 (P the table's primitive) and
+    S = ∮ √(ṙᵀMṙ) dt, both on 4096 nodes of the stroke itself (strokes.Fourier, not the
+    objective's basis matrices); the objective's 256 nodes agree to 1e-11 and rounding."""
+    n, _, objective = low_re_objective
+    c = np.zeros((7, 2))
+    c[0], c[1], c[2], c[3], c[6] = (0.1, -0.05), (0.8, 0.3), (-0.2, -0.7), (0.1, 0.05), (0, 0.08)
+    for scale in (1.0, 0.02):  # a small stroke too: ṙᵀMṙ ~ 1e-4, far above the 1e-300 floor
+        stroke = strokes.Fourier(c[0], scale * c[1::2], scale * c[2::2])
+        t = np.arange(4096) / 4096
+        r, v = stroke.position(t), stroke.velocity(t)
+        dx = np.mean(objective.table.primitive.ev(r[:, 0], r[:, 1]) * v[:, 1])
+        s = np.mean(np.sqrt(np.einsum("ni,nij,nj->n", v, n.metric(r[:, 0], r[:, 1]), v)))
+        p = np.vstack([c[:1], scale * c[1:]]).ravel()
+        got = objective.evaluate(p)
+        assert got[0] == pytest.approx(dx, rel=1e-10, abs=0)
+        assert got[1] == pytest.approx(s, rel=1e-14, abs=0)
+        assert objective.displacement(p)[0] == got[0]
+
+
+def test_height_table_holds_the_total_x_height_and_its_primitive(low_re_objective):
     """The table's DA'_x passes through the optimized coordinates' total x height at its
     nodes; its primitive P(α1, α2) = ∫₀^α1 DA'_x ds is a Gauss–Legendre rule's of order 96 to
     1e-8 there (1e-7 of |P|: the table's order 24 at the far corners) and to 1e-7 between
     them; ∂P/∂α1 is DA'_x to 1e-4 of its largest value (the splines' derivative)."""
-    n, coords, objective, _ = low_re
+    n, coords, objective = low_re_objective
     table, w = objective.table, coords.grid.half_width
     assert table.half_width == w
     axis = np.linspace(-w, w, 101)
@@ -47,8 +74,8 @@ def test_height_table_holds_the_total_x_height_and_its_primitive(low_re):
         assert table.primitive.ev(a1, a2, dx=1) == pytest.approx(h, abs=1e-4 * top)
 
 
-def test_gradients_match_finite_differences(low_re):
-    _, _, objective, _ = low_re
+def test_gradients_match_finite_differences(low_re_objective):
+    _, _, objective = low_re_objective
     rng = np.random.default_rng(4)
     p = optimal.starts(3, 1.0)[4] + 0.05 * rng.normal(size=14)
     dx, s, gdx, gs = objective.evaluate(p)
@@ -65,8 +92,8 @@ def test_gradients_match_finite_differences(low_re):
         assert ratio == pytest.approx(gradient[i], abs=1e-8)
 
 
-def test_each_call_of_the_objective_counts_one_evaluation(low_re):
-    n, _, objective, _ = low_re
+def test_each_call_of_the_objective_counts_one_evaluation(low_re_objective):
+    n, _, objective = low_re_objective
     assert optimal.StrokeObjective(n, objective.table, 2).evaluations == 0
     p, before = optimal.starts(3, 1.0)[0], objective.evaluations
     objective.displacement(p)
@@ -96,12 +123,12 @@ def test_optimum_beats_circles_and_squares_up_to_the_reversal(low_re):
             assert optimal.exact_evaluation(n, coords, stroke, 1e-9)["efficiency"] < best
 
 
-def test_best_circle_and_square_are_the_best_over_the_whole_range(low_re):
+def test_best_circle_and_square_are_the_best_over_the_whole_range(low_re_objective):
     """The comparison's circle and square are the most efficient of their families over
     [0.05, bound], each the exact figures of its amplitude. The square's efficiency has two
     maxima, the higher beyond the reversal of Δx (2.97 rad at low Re, d/S 0.1227 against
     0.0863 at 1.11 rad), where a 1-D search over the whole range stopped."""
-    n, coords, _, run = low_re
+    n, coords, _ = low_re_objective
     bound = 0.999 * np.pi
     best = optimal.best_circle_and_square(n, coords, 1e-9, bound)
     for name, make in (
@@ -198,10 +225,12 @@ def test_joint_limits_are_respected(models):
     np.testing.assert_array_equal(run["candidates"][0], run["coefficients"])
 
 
-def test_the_joint_constraint_holds_each_angle_inside_the_limit_at_every_other_node(low_re):
+def test_the_joint_constraint_holds_each_angle_inside_the_limit_at_every_other_node(
+    low_re_objective,
+):
     """SLSQP's linear constraint: bound (1 − LIMIT_MARGIN) ∓ α_i(t_k) ≥ 0 at the 128 nodes
     t_k = 2k/N_T, for α1 then α2, with the matrix as its exact Jacobian."""
-    _, _, objective, _ = low_re
+    _, _, objective = low_re_objective
     bound, p = 1.3, optimal.starts(3, 1.0)[4] + 0.1
     limit = objective.joint_limit(bound)
     assert limit["type"] == "ineq"
@@ -460,8 +489,8 @@ def test_a_search_counts_every_starts_iterations_from_starts_of_the_default_scal
         assert run["iterations"] == sum(iterations) > 0
 
 
-def test_an_unknown_objective_is_refused(low_re):
-    _, _, objective, _ = low_re
+def test_an_unknown_objective_is_refused(low_re_objective):
+    _, _, objective = low_re_objective
     with pytest.raises(ValueError, match="objective kind must be 'efficiency' or 'displacement'"):
         optimal.optimize_stroke(objective, "speed", np.pi, 1.0)
 
@@ -502,11 +531,11 @@ def test_principal_axes_along_the_second_axis_is_at_plus_or_minus_90():
     assert axes["aspect"] == pytest.approx(1.3 / 0.4, rel=1e-12, abs=0)
 
 
-def test_describe_records_the_stroke_its_exact_figures_and_its_shape(low_re):
+def test_describe_records_the_stroke_its_exact_figures_and_its_shape(low_re_objective):
     """The JSON record of an optimum: its coefficients, the exact SE(2) displacement (against
     gait.integrate) and path length (against a finer rule), the dimensionless efficiency, the
     search's figures passed through, and the shape of 256 samples (a tilted ellipse here)."""
-    n, coords, _, _ = low_re
+    n, coords, _ = low_re_objective
     c = np.zeros((5, 2))
     c[0] = (0.1, -0.05)
     c[1:3] = _ellipse((0, 0), (1.0, 0.4), 35.0, n=4, phase=0.0)[[0, 1]]  # cos, sin rows
