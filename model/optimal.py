@@ -216,9 +216,7 @@ def optimize_stroke(
     probes = _probes(bound)
 
     def feasible(p) -> bool:
-        # each shape enclosed at most once: a loop wound k times moves k times as far, a repeat
-        # and not a new stroke, while a figure eight (regions of both senses) is one stroke
-        return bool(np.max(np.abs(winding_numbers(objective.phi @ p.reshape(-1, 2), probes))) == 1)
+        return encloses_once(objective.phi @ p.reshape(-1, 2), probes)
 
     found: dict[float, np.ndarray] = {}  # objective value (rounded: duplicates) → coefficients
     iterations = 0
@@ -342,6 +340,13 @@ def winding_numbers(samples: np.ndarray, points: np.ndarray) -> np.ndarray:
     up = (a[:, 1] <= py) & (b[:, 1] > py) & (side > 0)
     down = (a[:, 1] > py) & (b[:, 1] <= py) & (side < 0)
     return up.sum(axis=1) - down.sum(axis=1)
+
+
+def encloses_once(samples: np.ndarray, probes: np.ndarray) -> bool:
+    """True if the closed polygon ``samples`` encloses some of ``probes`` and none twice (|w| =
+    1 at most): a loop wound k times moves k times as far, a repeat and not a new stroke, while
+    a figure eight (regions of both senses) is one stroke; a loop enclosing no probe is none."""
+    return bool(np.max(np.abs(winding_numbers(samples, probes))) == 1)
 
 
 def _probes(bound: float, n: int = 64) -> np.ndarray:

@@ -52,9 +52,13 @@ def test_height_table_holds_the_total_x_height_and_its_primitive(low_re_objectiv
     nodes; its primitive P(α1, α2) = ∫₀^α1 DA'_x ds is a Gauss–Legendre rule's of order 96 to
     1e-8 there (1e-7 of |P|: the table's order 24 at the far corners) and to 1e-7 between
     them; ∂P/∂α1 is DA'_x to 1e-4 of its largest value (the splines' derivative)."""
+    from dataclasses import FrozenInstanceError
+
     n, coords, objective = low_re_objective
     table, w = objective.table, coords.grid.half_width
     assert table.half_width == w
+    with pytest.raises(FrozenInstanceError):
+        table.half_width = 1.0  # built once per model, shared by its objectives
     axis = np.linspace(-w, w, 101)
 
     def height(a1, a2):
@@ -412,6 +416,11 @@ def test_winding_numbers_tell_repeats_from_figure_eights():
     eight = np.hstack([np.sin(2 * np.pi * t), np.sin(4 * np.pi * t)])
     assert winding_numbers(eight, points[4:]).tolist() == [-1, 1]
     assert is_crossed(eight) and not is_crossed(loop) and not is_crossed(thrice)
+    probes = optimal._probes(1.5)
+    assert optimal.encloses_once(loop, probes) and optimal.encloses_once(eight, probes)
+    assert not optimal.encloses_once(thrice, probes)
+    assert not optimal.encloses_once(np.hstack([np.cos(2 * np.pi * t), 0 * t]), probes)  # a line
+    assert not optimal.encloses_once(loop + 5.0, probes)  # none of the probes
     # a bow tie: two triangles of area 1 each in a hull of area 4 (the grid count: ~1 %)
     bow = np.array([[-1.0, -1.0], [1.0, 1.0], [1.0, -1.0], [-1.0, 1.0]])
     assert is_crossed(bow) and abs(hull_deficit(bow) - 0.5) < 0.01
