@@ -293,15 +293,13 @@ def _slsqp(fun, x0, args=(), *, jac, bounds, constraints, max_iter, restarts=5, 
     return res
 
 
-def best_circle_and_square(
-    numeric, coords, tol: float, bound: float, samples: int = AMPLITUDE_SAMPLES
-) -> dict:
+def best_circle_and_square(numeric, coords, tol: float, bound: float) -> dict:
     """Best clockwise origin-centred circle and Purcell square by exact efficiency d/S over
-    amplitudes [0.05, bound] rad: the best of ``samples`` evenly spaced amplitudes, refined by
+    amplitudes [0.05, bound] rad: the best of AMPLITUDE_SAMPLES evenly spaced ones, refined by
     a bounded 1-D search between its neighbours. The efficiency has more than one maximum in
     amplitude (at low Re the square's second, beyond the reversal of Δx near 2.1 rad, is the
     higher), so a 1-D search over the whole range alone can stop at the lower one."""
-    grid = np.linspace(0.05, bound, samples)
+    grid = np.linspace(0.05, bound, AMPLITUDE_SAMPLES)
     out = {}
     for name, make in (
         ("best_circle", lambda a: strokes.circle((0, 0), a)),
@@ -315,7 +313,7 @@ def best_circle_and_square(
         i = int(np.argmax(scan))
         res = minimize_scalar(
             lambda a, f=efficiency: -f(a),
-            bounds=(grid[max(i - 1, 0)], grid[min(i + 1, samples - 1)]),
+            bounds=(grid[max(i - 1, 0)], grid[min(i + 1, len(grid) - 1)]),
             method="bounded",
             options={"xatol": 1e-4},
         )
@@ -450,13 +448,13 @@ def is_pinched(samples: np.ndarray) -> bool:
 
 def principal_axes(samples: np.ndarray) -> dict:
     """Orientation of the major axis (deg from the α1 axis, in [−90, 90]; ±90 is the α2 axis)
-    and aspect ratio (major/minor, ≥ 1) of a closed curve's samples, from their covariance C:
-    tilt = ½ atan2(2 C₁₂, C₁₁ − C₂₂), aspect = √(λ_max/λ_min) (both scale-free: C is the
-    scatter matrix, not divided by the sample count)."""
+    and aspect ratio (major/minor, ≥ 1) of a closed curve's samples, from their scatter matrix
+    C (the covariance times the sample count; both figures are scale-free):
+    tilt = ½ atan2(2 C₁₂, C₁₁ − C₂₂), aspect = √(λ_max/λ_min)."""
     c = samples - samples.mean(axis=0)
-    cov = c.T @ c
-    small, large = np.linalg.eigvalsh(cov)
-    tilt = 0.5 * np.arctan2(2 * cov[0, 1], cov[0, 0] - cov[1, 1])
+    scatter = c.T @ c
+    small, large = np.linalg.eigvalsh(scatter)
+    tilt = 0.5 * np.arctan2(2 * scatter[0, 1], scatter[0, 0] - scatter[1, 1])
     return {"tilt_deg": float(np.degrees(tilt)), "aspect": float(np.sqrt(large / small))}
 
 

@@ -58,8 +58,8 @@
   original coordinates. The speed-optimal low-Re stroke, computed from the height functions and
 checked by exact integration, #if beaten.len() == 0 [beats every circle and Purcell square.] else [beats
 #if beaten.len() == 1 [every #unbeaten.at(0).at(0) but not the best] else [neither the best circle nor the best]
-#beaten.at(-1).at(0), whose amplitude of #r(beaten.at(-1).at(1).amplitude, d: 2) rad lies beyond the
-search's starts.]
+#beaten.at(-1).at(0) (amplitude #r(beaten.at(-1).at(1).amplitude, d: 2) rad), which the local search
+misses.]
 ]
 
 = The swimmers
@@ -171,9 +171,12 @@ At low Re the speed-optimal stroke reaches $d slash S = #r(so.efficiency.efficie
 #r(so.efficiency.dtheta, d: 6)) against #r(so.best_circle.efficiency, d: 4) for the best circle
 (amplitude #r(so.best_circle.amplitude, d: 2) rad) and #r(so.best_purcell_square.efficiency, d: 4)
 for the best Purcell square (#r(so.best_purcell_square.amplitude, d: 2) rad); the height-function
-estimate was #r(so.efficiency.estimate.efficiency, d: 4). #if beaten.len() > 0 [The search is
-local, from circles and ellipses of at most 1.2 rad, and the best #beaten.at(-1).at(0)
-(#r(beaten.at(-1).at(1).amplitude, d: 2) rad) lies beyond its reach#if beaten.at(-1).at(1).amplitude > calc.pi / 2 [, in shapes where the outer links fold back over the middle one].] Its dimensionless efficiency is
+estimate was #r(so.efficiency.estimate.efficiency, d: 4). #if beaten.len() > 0 {
+  let (name, best) = beaten.at(-1)
+  [The search is local, from circles and ellipses of at most 1.2 rad, and the best #name
+  (#r(best.amplitude, d: 2) rad) #if best.amplitude > 1.2 [lies beyond its reach] else [escapes it]#if best.amplitude > calc.pi / 2 [, in shapes where the outer links fold back over the
+  middle one].]
+} Its dimensionless efficiency is
 #r(so.efficiency.dimensionless_efficiency, d: 4). #if so.efficiency.pinched [It is pinched at the
 centre, like Tam and Hosoi's.] else [Unlike Tam and Hosoi's "peanut" it is convex, a rounded
 oblong (@stroke-shapes asks why).]
