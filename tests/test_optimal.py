@@ -45,6 +45,9 @@ def test_the_objective_is_the_tables_line_integral_and_the_metric_length(low_re_
         assert got[0] == pytest.approx(dx, rel=1e-10, abs=0)
         assert got[1] == pytest.approx(s, rel=1e-14, abs=0)
         assert objective.displacement(p)[0] == got[0]
+    at_rest = np.vstack([c[:1], 0 * c[1:]]).ravel()  # no motion: S is the floor √1e-300, not 0/0
+    dx, s, gdx, gs = objective.evaluate(at_rest)
+    assert dx == 0 and s <= 1e-150 and np.all(np.isfinite(gdx)) and np.all(np.isfinite(gs))
 
 
 def test_height_table_holds_the_total_x_height_and_its_primitive(low_re_objective):
