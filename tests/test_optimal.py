@@ -152,9 +152,31 @@ def test_best_circle_and_square_are_the_best_over_the_whole_range(low_re_objecti
             for a in np.linspace(0.05, bound, 49)
         ]
         assert max(scan) <= b["efficiency"] * (1 + 1e-7), name
+        for a in b["amplitude"] + np.array([-2e-3, 2e-3]):  # a maximum, not a scan point
+            assert (
+                optimal.exact_evaluation(n, coords, make(a), 1e-9)["efficiency"] < b["efficiency"]
+            )
     assert 1.2 < best["best_circle"]["amplitude"] < 1.4
+    # a range whose 21st sample lies 0.005 rad past the circle's best: the refinement searches
+    # both sides of the best sample, and finds it again
+    a = best["best_circle"]["amplitude"]
+    step = (a + 0.005 - 0.05) / 20
+    shifted = optimal.best_circle_and_square(
+        n, coords, 1e-9, 0.05 + (optimal.AMPLITUDE_SAMPLES - 1) * step
+    )
+    assert shifted["best_circle"]["amplitude"] == pytest.approx(a, abs=2e-4)
     assert 2.9 < best["best_purcell_square"]["amplitude"] < 3.05
     assert best["best_purcell_square"]["efficiency"] > 0.12
+
+
+def test_best_circle_and_square_at_the_edge_of_a_small_range(low_re_objective):
+    """Within 0.5 rad both families grow more efficient with amplitude (d ∝ a², S ∝ a): the
+    best is the range's last amplitude, or a refinement just inside it."""
+    n, coords, _ = low_re_objective
+    best = optimal.best_circle_and_square(n, coords, 1e-9, 0.5)
+    step = (0.5 - 0.05) / (optimal.AMPLITUDE_SAMPLES - 1)
+    for b in best.values():
+        assert 0.5 - step < b["amplitude"] <= 0.5
 
 
 def test_reported_figures_do_not_depend_on_the_start_phase(low_re):
