@@ -175,8 +175,11 @@ def test_best_circle_and_square_at_the_edge_of_a_small_range(low_re_objective):
     n, coords, _ = low_re_objective
     best = optimal.best_circle_and_square(n, coords, 1e-9, 0.5)
     step = (0.5 - 0.05) / (optimal.AMPLITUDE_SAMPLES - 1)
-    for b in best.values():
+    families = (lambda a: strokes.circle((0, 0), a), strokes.purcell_square)
+    for b, make in zip(best.values(), families, strict=True):
         assert 0.5 - step < b["amplitude"] <= 0.5
+        edge = optimal.exact_evaluation(n, coords, make(0.5), 1e-9)["efficiency"]
+        assert b["efficiency"] >= edge  # no refinement inside the range beats its end
 
 
 def test_reported_figures_do_not_depend_on_the_start_phase(low_re):
