@@ -157,14 +157,15 @@ def test_best_circle_and_square_are_the_best_over_the_whole_range(low_re_objecti
                 optimal.exact_evaluation(n, coords, make(a), 1e-9)["efficiency"] < b["efficiency"]
             )
     assert 1.2 < best["best_circle"]["amplitude"] < 1.4
-    # a range whose 21st sample lies 0.005 rad past the circle's best: the refinement searches
-    # both sides of the best sample, and finds it again
+    # ranges whose sample k lies 0.005 rad past or short of the circle's best: the refinement
+    # searches both sides of the best sample (the last but one too), and finds it again
     a = best["best_circle"]["amplitude"]
-    step = (a + 0.005 - 0.05) / 20
-    shifted = optimal.best_circle_and_square(
-        n, coords, 1e-9, 0.05 + (optimal.AMPLITUDE_SAMPLES - 1) * step
-    )
-    assert shifted["best_circle"]["amplitude"] == pytest.approx(a, abs=2e-4)
+    for k, offset in ((20, 0.005), (46, -0.005)):
+        step = (a + offset - 0.05) / k
+        shifted = optimal.best_circle_and_square(
+            n, coords, 1e-9, 0.05 + (optimal.AMPLITUDE_SAMPLES - 1) * step
+        )
+        assert shifted["best_circle"]["amplitude"] == pytest.approx(a, abs=2e-4)
     assert 2.9 < best["best_purcell_square"]["amplitude"] < 3.05
     assert best["best_purcell_square"]["efficiency"] > 0.12
 
