@@ -56,7 +56,11 @@ def main() -> None:
     p.add_argument("--lines", default="1-", help="A-B, A- or A, comma-separated: those lines only")
     p.add_argument("--tests", default="tests -m 'not slow'", help="pytest arguments")
     p.add_argument("--timeout", type=float, default=300.0, help="seconds per mutant")
-    p.add_argument("--session", type=Path, help="keep the session here; resume it if it exists")
+    p.add_argument(
+        "--session",
+        type=Path,
+        help="keep the session here; resume it if it exists (with its own sample and tests)",
+    )
     args = p.parse_args()
     try:
         wanted = line_filter(args.lines)
@@ -87,7 +91,10 @@ def main() -> None:
             )
         if subprocess.run(command, shell=True, cwd=REPO, capture_output=True).returncode:
             sys.exit(f"the unmutated tests fail: {command}")
-        if not resume:
+        if resume:
+            sampled, done, _ = _tally(session)
+            print(f"{session}: resuming, {sampled - done} of {sampled} mutants left", flush=True)
+        else:
             config.write_text(
                 "[cosmic-ray]\n"
                 f"module-path = {str(module)!r}\n"
@@ -112,9 +119,6 @@ def main() -> None:
                 f" asked for, running {len(keep)}",
                 flush=True,
             )
-        else:
-            sampled, done, _ = _tally(session)
-            print(f"{session}: resuming, {sampled - done} of {sampled} mutants left", flush=True)
         run = subprocess.Popen([*COSMIC_RAY, "exec", str(config), str(session)], cwd=REPO)
         while run.poll() is None:
             time.sleep(30)

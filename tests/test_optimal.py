@@ -391,15 +391,8 @@ def test_displacement_search_finds_the_figure_eight_a_simple_loop_cannot_beat(mo
     b³ for a simple loop in |α_i| ≤ b (the half plane α₁ > 0 enclosed once) and 2b³ for a
     figure eight (clockwise left, anticlockwise right). The search must find a crossed
     stroke beyond b³, from the starts round the sign regions, and each shape enclosed once."""
-    from scipy.interpolate import RectBivariateSpline
-
     b = 1.0
-    axis = np.linspace(-1.2, 1.2, 61)
-    a1 = np.meshgrid(axis, axis, indexing="ij")[0]
-    table = optimal.HeightTable(
-        RectBivariateSpline(axis, axis, a1), RectBivariateSpline(axis, axis, a1**2 / 2), 1.2
-    )
-    objective = optimal.StrokeObjective(models["low_re"], table, 3)
+    objective = optimal.StrokeObjective(models["low_re"], _linear_height_table(), 3)
     kind = "".join(["displace", "ment"])  # as read from a file: equal, not the same object
     run = optimal.optimize_stroke(objective, kind, b, 0.8)
     samples = optimal.to_stroke(run["coefficients"]).position(np.arange(512) / 512)
@@ -602,17 +595,27 @@ def test_describe_records_the_stroke_its_exact_figures_and_its_shape(low_re_obje
     assert d["principal_axes"]["aspect"] == pytest.approx(2.5, rel=1e-12, abs=0)
 
 
-def _linear_height_table(half_width: float = 1.2) -> optimal.HeightTable:
-    """DA'_x = α1 on |α_i| ≤ half_width: negative left of α1 = 0, positive right of it."""
+def _table(height, primitive=None, half_width=1.2, points=61) -> optimal.HeightTable:
+    """A height table of DA'_x = height(α1, α2) and its α1-primitive on |α_i| ≤ half_width
+    (the primitive defaults to the height itself: region_starts reads the height only)."""
     from scipy.interpolate import RectBivariateSpline
 
-    axis = np.linspace(-half_width, half_width, 61)
-    a1 = np.meshgrid(axis, axis, indexing="ij")[0]
-    return optimal.HeightTable(
-        RectBivariateSpline(axis, axis, a1),
-        RectBivariateSpline(axis, axis, a1**2 / 2),
-        half_width,
-    )
+    axis = np.linspace(-half_width, half_width, points)
+    a1, a2 = np.meshgrid(axis, axis, indexing="ij")
+    h = RectBivariateSpline(axis, axis, height(a1, a2))
+    p = h if primitive is None else RectBivariateSpline(axis, axis, primitive(a1, a2))
+    return optimal.HeightTable(h, p, half_width)
+
+
+def _linear_height_table(half_width: float = 1.2) -> optimal.HeightTable:
+    """DA'_x = α1 on |α_i| ≤ half_width: negative left of α1 = 0, positive right of it."""
+    return _table(lambda a1, a2: a1, lambda a1, a2: a1**2 / 2, half_width)
+
+
+def _windings(starts, probes) -> list[list[int]]:
+    """Each start's (flattened order-3 coefficients) winding number round each probe."""
+    phi = optimal.fourier_basis(3, np.arange(512) / 512)[0]
+    return [optimal.winding_numbers(phi @ p.reshape(-1, 2), probes).tolist() for p in starts]
 
 
 def test_region_starts_run_round_each_sign_region_in_its_sense_and_across_both():
@@ -625,9 +628,7 @@ def test_region_starts_run_round_each_sign_region_in_its_sense_and_across_both()
     starts = optimal.region_starts(_linear_height_table(), bound, 3)
     probes = np.array([[0.5, 0.0], [-0.5, 0.0], [0.6, 0.7], [-0.6, -0.7]])
     eight, right, left = [1, -1, 1, -1], [1, 0, 1, 0], [0, -1, 0, -1]
-    phi = optimal.fourier_basis(3, np.arange(512) / 512)[0]
-    windings = [optimal.winding_numbers(phi @ p.reshape(-1, 2), probes).tolist() for p in starts]
-    assert windings == [eight, right, eight, eight, left, eight]
+    assert _windings(starts, probes) == [eight, right, eight, eight, left, eight]
     for p in starts:
         assert p.shape == (14,)
         peak = np.max(optimal.joint_peak(p.reshape(-1, 2)))
@@ -639,17 +640,9 @@ def test_region_starts_begin_from_the_largest_region_of_each_sign():
     one left (α1 < −0.6), negative between (contourpy finds the narrow one first). The
     positive side's starts use the wide strip alone; the negative side bridges to each
     positive strip, largest first, then to both."""
-    from scipy.interpolate import RectBivariateSpline
-
-    axis = np.linspace(-1.2, 1.2, 61)
-    a1 = np.meshgrid(axis, axis, indexing="ij")[0]
-    height = RectBivariateSpline(axis, axis, (a1 + 0.6) * (a1 - 0.3))
-    table = optimal.HeightTable(height, height, 1.2)  # region_starts reads the height only
-    starts = optimal.region_starts(table, 1.0, 3)
+    starts = optimal.region_starts(_table(lambda a1, a2: (a1 + 0.6) * (a1 - 0.3)), 1.0, 3)
     probes = np.array([[0.7, 0.0], [-0.1, 0.0], [-0.8, 0.0]])  # wide, middle, narrow
-    phi = optimal.fourier_basis(3, np.arange(512) / 512)[0]
-    windings = [optimal.winding_numbers(phi @ p.reshape(-1, 2), probes).tolist() for p in starts]
-    assert windings == [
+    assert _windings(starts, probes) == [
         [1, -1, 0],  # the wide positive strip bridged to the negative one
         [1, 0, 0],  # the wide positive strip alone
         [1, -1, 0],  # joined to every negative region (the one)
@@ -664,16 +657,12 @@ def test_region_starts_skip_loops_of_a_few_grid_cells():
     """A sign region a few of the 161 × 161 grid's cells across (a disc of radius 0.012 rad
     where DA'_x > 0, the rest negative) gives no loop of its own, nor a hole in the negative
     region's: the one start runs clockwise round the limit."""
-    from scipy.interpolate import RectBivariateSpline
 
-    axis = np.linspace(-1.2, 1.2, 241)
-    a1, a2 = np.meshgrid(axis, axis, indexing="ij")
-    blip = 2 * np.exp(-((a1 - 0.3) ** 2 + a2**2) / (0.012**2 / np.log(2))) - 1
-    table = optimal.HeightTable(*[RectBivariateSpline(axis, axis, blip)] * 2, 1.2)
-    starts = optimal.region_starts(table, 1.0, 3)
-    assert len(starts) == 1
-    loop = optimal.fourier_basis(3, np.arange(512) / 512)[0] @ starts[0].reshape(-1, 2)
-    assert optimal.winding_numbers(loop, np.array([[0.0, 0.0], [0.3, 0.0]])).tolist() == [-1, -1]
+    def blip(a1, a2):
+        return 2 * np.exp(-((a1 - 0.3) ** 2 + a2**2) / (0.012**2 / np.log(2))) - 1
+
+    starts = optimal.region_starts(_table(blip, points=241), 1.0, 3)
+    assert _windings(starts, np.array([[0.0, 0.0], [0.3, 0.0]])) == [[-1, -1]]
 
 
 def test_winding_is_probed_at_the_centres_of_an_n_by_n_grid_of_cells():
