@@ -57,12 +57,14 @@ def test_optimize_writes_the_frame_and_its_comparison(unequal, tmp_path):
     rms = np.sqrt(np.mean((oc.beta_x - com[..., 0]) ** 2 + (oc.beta_y - com[..., 1]) ** 2))
     assert check["rms_beta_xy_minus_centre_of_mass"] == pytest.approx(rms / 3.0, rel=1e-12, abs=0)
     assert check["rms_centre_of_mass_offset"] == pytest.approx(
-        np.sqrt(np.mean(np.sum(com**2, axis=-1))) / 3.0, rel=1e-12
+        np.sqrt(np.mean(np.sum(com**2, axis=-1))) / 3.0, rel=1e-12, abs=0
     )
     assert check["rms_beta_theta_minus_mean_orientation"] == pytest.approx(
-        np.sqrt(np.mean((oc.beta_theta - mean) ** 2)), rel=1e-12
+        np.sqrt(np.mean((oc.beta_theta - mean) ** 2)), rel=1e-12, abs=0
     )
-    assert check["rms_mean_orientation"] == pytest.approx(np.sqrt(np.mean(mean**2)), rel=1e-12)
+    assert check["rms_mean_orientation"] == pytest.approx(
+        np.sqrt(np.mean(mean**2)), rel=1e-12, abs=0
+    )
     assert 0 < check["rms_beta_xy_minus_centre_of_mass"] < check["rms_centre_of_mass_offset"]
 
 

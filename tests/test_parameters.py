@@ -46,11 +46,12 @@ def test_defaults_are_the_papers_normalisation():
         "resolution": None,
     }
     assert symbol_values("low_re", resolve("low_re")) == pytest.approx(
-        {"L": 1 / 6, "lamda": 1, "k": 2, "r": 2}, rel=1e-15
+        {"L": 1 / 6, "lamda": 1, "k": 2, "r": 2}, rel=1e-15, abs=0
     )
     assert symbol_values("high_re", resolve("high_re")) == pytest.approx(
         {"L": 1 / 6, "lamda": 1, "a": 1 / 6, "b": 1 / 60, "rho": 1, "rho_b": 1, "kappa": 1},
         rel=1e-15,
+        abs=0,
     )
 
 
