@@ -653,6 +653,17 @@ def test_region_starts_begin_from_the_largest_region_of_each_sign():
     ]
 
 
+def test_a_small_region_at_the_limit_is_run_round_in_its_own_sense():
+    """A sign region smaller than 1/4 rad² (a cap of the disc of radius 0.3 about (1, 0) where
+    DA'_x > 0, cut by the limit; area 0.14) is told from its surroundings by its sign, not
+    its size: alone, the positive start runs anticlockwise round the cap and the negative one
+    clockwise round the rest (the bridged starts' order-3 fits are too coarse to follow)."""
+    starts = optimal.region_starts(_table(lambda a1, a2: 0.09 - (a1 - 1) ** 2 - a2**2), 1.0, 3)
+    windings = _windings(starts, np.array([[0.85, 0.0], [-0.5, 0.0]]))
+    assert len(starts) == 6
+    assert windings[1] == [1, 0] and windings[4] == [0, -1]
+
+
 def test_region_starts_skip_loops_of_a_few_grid_cells():
     """A sign region a few of the 161 × 161 grid's cells across (a disc of radius 0.012 rad
     where DA'_x > 0, the rest negative) gives no loop of its own, nor a hole in the negative
