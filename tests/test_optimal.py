@@ -447,6 +447,9 @@ def test_winding_numbers_tell_repeats_from_figure_eights():
     bow = np.array([[-1.0, -1.0], [1.0, 1.0], [1.0, -1.0], [-1.0, 1.0]])
     assert is_crossed(bow) and abs(hull_deficit(bow) - 0.5) < 0.01
     assert abs(hull_deficit(1.5 * bow) - 0.5) < 0.01  # the grid spans the curve's reach
+    # lobes of 4/3 and 1/3 in a trapezoid of 3, enclosing 5/12 of the probed square, not 1/2
+    lopsided = np.array([[-1.0, -1.0], [-1.0, 1.0], [1.0, -0.5], [1.0, 0.5]])
+    assert is_crossed(lopsided) and abs(hull_deficit(lopsided) - 4 / 9) < 0.01
 
 
 @pytest.mark.parametrize("order, scale", [(1, 1.0), (3, 0.5)])
