@@ -656,13 +656,17 @@ def test_region_starts_begin_from_the_largest_region_of_each_sign():
     ]
 
 
-def test_a_small_region_at_the_limit_is_run_round_in_its_own_sense():
-    """A sign region smaller than 1/4 rad² (a cap of the disc of radius 0.3 about (1, 0) where
-    DA'_x > 0, cut by the limit; area 0.14) is told from its surroundings by its sign, not
-    its size: alone, the positive start runs anticlockwise round the cap and the negative one
-    clockwise round the rest (the bridged starts' order-3 fits are too coarse to follow)."""
-    starts = optimal.region_starts(_table(lambda a1, a2: 0.09 - (a1 - 1) ** 2 - a2**2), 1.0, 3)
-    windings = _windings(starts, np.array([[0.85, 0.0], [-0.5, 0.0]]))
+@pytest.mark.parametrize("centre", [(1.0, 0.0), (1.0, -1.0)])
+def test_a_small_region_at_the_limit_is_run_round_in_its_own_sense(centre):
+    """A sign region smaller than 1/4 rad² (a cap of the disc of radius 0.3 about a point of the
+    limit where DA'_x > 0: area 0.14 about (1, 0), 0.07 about the corner (1, −1), where
+    α1 α2 < 0) is told from its surroundings by its sign, not its size or place:
+    alone, the positive start runs anticlockwise round the cap and the negative one clockwise
+    round the rest (the bridged starts' order-3 fits are too coarse to follow)."""
+    c1, c2 = centre
+    table = _table(lambda a1, a2: 0.09 - (a1 - c1) ** 2 - (a2 - c2) ** 2)
+    starts = optimal.region_starts(table, 1.0, 3)
+    windings = _windings(starts, np.array([[0.9 * c1, 0.9 * c2], [-0.5, 0.0]]))
     assert len(starts) == 6
     assert windings[1] == [1, 0] and windings[4] == [0, -1]
 
