@@ -1,7 +1,7 @@
 """The suite's own tolerances: a fine relative tolerance must not hide behind a default absolute
-one. `pytest.approx(x, rel=1e-13)` also accepts ±1e-12 absolute, which binds for |x| < 1e4
-(3 is checked to ±1e-12, not 3e-15); `numpy.isclose`/`allclose` add ±1e-8. A check that fine
-passes `abs=0` (or the absolute tolerance it means) explicitly."""
+one. `pytest.approx(x, rel=1e-15)` also accepts ±1e-12 absolute, which binds for |x| < 1000
+(3 is checked to ±1e-12, not ±3e-15); `numpy.isclose`/`allclose` add ±1e-8 to any rtol. A
+check that fine passes `abs=0` (or the absolute tolerance it means) explicitly."""
 
 import ast
 from pathlib import Path
@@ -9,11 +9,15 @@ from pathlib import Path
 import pytest
 
 TESTS = Path(__file__).parent
-FINE = 1e-11  # below this a relative tolerance is finer than pytest's 1e-12 absolute default
+FINE = 1e-11  # a rel below it loses to the 1e-12 absolute default up to |x| = 1e-12/rel > 0.1
 
 
 def _name(func: ast.expr) -> str:
-    return func.attr if isinstance(func, ast.Attribute) else getattr(func, "id", "")
+    """`approx` for `approx` or `pytest.approx`; `np.isclose` keeps its module's name."""
+    if isinstance(func, ast.Attribute):
+        base = getattr(func.value, "id", "")
+        return f"np.{func.attr}" if base in ("np", "numpy") else func.attr
+    return getattr(func, "id", "")
 
 
 def _number(node: ast.expr | None) -> float | None:
@@ -24,8 +28,8 @@ def _number(node: ast.expr | None) -> float | None:
 
 
 def loose_checks(source: str) -> list[int]:
-    """Lines of `approx` calls with a literal rel < FINE and no abs, and of `isclose`/`allclose`
-    calls without atol."""
+    """Lines of `approx` calls with a literal rel < FINE and no abs, and of numpy's `isclose`/
+    `allclose` calls without atol (`math.isclose`'s abs_tol defaults to 0)."""
     lines = []
     for node in ast.walk(ast.parse(source)):
         if not isinstance(node, ast.Call):
@@ -36,7 +40,7 @@ def loose_checks(source: str) -> list[int]:
             rel = _number(kw.get("rel"))
             if rel is not None and rel < FINE:
                 lines.append(node.lineno)
-        elif name in ("isclose", "allclose") and "atol" not in kw:
+        elif name in ("np.isclose", "np.allclose") and "atol" not in kw:
             lines.append(node.lineno)
     return lines
 
@@ -53,6 +57,7 @@ def loose_checks(source: str) -> list[int]:
         ("np.allclose(a, b, rtol=0)", True),
         ("numpy.isclose(a, b)", True),
         ("np.allclose(a, b, rtol=0, atol=1e-14)", False),
+        ("math.isclose(a, b, rel_tol=1e-15)", False),
     ],
 )
 def test_the_check_tells_loose_from_explicit(call, loose):
