@@ -360,8 +360,9 @@ def region_starts(table: HeightTable, bound: float, order: int) -> list[np.ndarr
     the ideal stroke runs clockwise round the negative regions and anticlockwise round the
     positive ones, crossing itself between them. The starts: the largest region of each sign
     alone, joined by a bridge to each region of the other sign, and to all of them; each loop
-    is the zero contour (contourpy) of the sign region cut to the limit, fitted by least squares
-    with Fourier order ``order`` and shrunk into the limit."""
+    is the outer zero contour (contourpy) of the sign region cut to the limit (its holes are
+    the other sign's regions), fitted by least squares with Fourier order ``order`` and
+    shrunk into the limit."""
     import contourpy
 
     axis = np.linspace(-bound, bound, 161)
@@ -371,13 +372,16 @@ def region_starts(table: HeightTable, bound: float, order: int) -> list[np.ndarr
     outside = np.maximum(np.abs(a1), np.abs(a2)) - bound * (1 - LIMIT_MARGIN)
 
     def loops(f) -> list[np.ndarray]:
-        """Closed zero contours of f (f < 0 inside), counterclockwise, largest first."""
+        """Outer boundaries of the regions f < 0, counterclockwise, largest first. contourpy
+        runs them clockwise (f < 0 on the right) and the holes in them (islands of the other
+        sign, which have loops of their own) counterclockwise: holes are left out."""
         out = []
         for line in contourpy.contour_generator(axis, axis, f.T).lines(0.0):
             if len(line) > 8 and np.allclose(line[0], line[-1]):
                 x, y = line[:-1, 0], line[:-1, 1]
                 area = 0.5 * (np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1)))
-                out.append((abs(area), line[:-1] if area > 0 else line[-2::-1]))
+                if area < 0:
+                    out.append((-area, line[-2::-1]))
         return [loop for _, loop in sorted(out, key=lambda t: -t[0])]
 
     positive = loops(np.maximum(-h, outside))  # anticlockwise round DA'_x > 0: +Δx

@@ -671,6 +671,19 @@ def test_a_small_region_at_the_limit_is_run_round_in_its_own_sense(centre):
     assert windings[1] == [1, 0] and windings[4] == [0, -1]
 
 
+def test_a_hole_in_a_sign_region_is_not_a_region_of_its_own():
+    """An island where DA'_x > 0 (the disc of radius 0.3 about (0.3, 0)) inside the negative
+    rest: the negative region's boundary is the limit alone, and its hole round the island
+    (counterclockwise from contourpy) is no start, neither alone (clockwise round positive
+    height, a loss) nor joined to the limit (twice round the island, a repeat). Six starts:
+    the island's three, the rest's three (alone: clockwise round both probes)."""
+    starts = optimal.region_starts(_table(lambda a1, a2: 0.09 - (a1 - 0.3) ** 2 - a2**2), 1.0, 3)
+    windings = _windings(starts, np.array([[0.3, 0.0], [-0.5, 0.0]]))
+    assert len(starts) == 6
+    assert windings[1] == [1, 0] and windings[4] == [-1, -1]
+    assert max(abs(w) for ws in windings for w in ws) == 1
+
+
 def test_region_starts_skip_loops_of_a_few_grid_cells():
     """A sign region a few of the 161 × 161 grid's cells across (a disc of radius 0.012 rad
     where DA'_x > 0, the rest negative) gives no loop of its own, nor a hole in the negative
