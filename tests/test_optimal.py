@@ -656,31 +656,26 @@ def test_region_starts_begin_from_the_largest_region_of_each_sign():
     ]
 
 
-@pytest.mark.parametrize("centre", [(1.0, 0.0), (1.0, -1.0)])
-def test_a_small_region_at_the_limit_is_run_round_in_its_own_sense(centre):
-    """A sign region smaller than 1/4 rad² (a cap of the disc of radius 0.3 about a point of the
-    limit where DA'_x > 0: area 0.14 about (1, 0), 0.07 about the corner (1, −1), where
-    α1 α2 < 0) is told from its surroundings by its sign, not its size or place:
-    alone, the positive start runs anticlockwise round the cap and the negative one clockwise
-    round the rest (the bridged starts' order-3 fits are too coarse to follow)."""
+@pytest.mark.parametrize(
+    "centre, rest",
+    [((1.0, 0.0), [0, -1]), ((1.0, -1.0), [0, -1]), ((0.3, 0.0), [-1, -1])],
+)
+def test_a_disc_where_the_height_is_positive_gives_one_region_of_each_sign(centre, rest):
+    """DA'_x > 0 on the disc of radius 0.3 about ``centre``, negative elsewhere. About (1, 0)
+    and the corner (1, −1), where α1 α2 < 0, the disc is a cap at the limit smaller than
+    1/4 rad² (0.14 and 0.07): told from its surroundings by its sign, not its size or place.
+    About (0.3, 0) it is an island, a hole in the negative region, which is no start of its
+    own (contourpy runs it counterclockwise): alone, clockwise round positive height, it would
+    lose; joined to the limit, it would run twice round the island. Six starts: the disc's
+    three, the rest's three; alone, the positive one runs anticlockwise round the disc and the
+    negative one clockwise round the rest (round the island too); none winds twice (the
+    bridged starts' order-3 fits are too coarse to follow further)."""
     c1, c2 = centre
     table = _table(lambda a1, a2: 0.09 - (a1 - c1) ** 2 - (a2 - c2) ** 2)
     starts = optimal.region_starts(table, 1.0, 3)
     windings = _windings(starts, np.array([[0.9 * c1, 0.9 * c2], [-0.5, 0.0]]))
     assert len(starts) == 6
-    assert windings[1] == [1, 0] and windings[4] == [0, -1]
-
-
-def test_a_hole_in_a_sign_region_is_not_a_region_of_its_own():
-    """An island where DA'_x > 0 (the disc of radius 0.3 about (0.3, 0)) inside the negative
-    rest: the negative region's boundary is the limit alone, and its hole round the island
-    (counterclockwise from contourpy) is no start, neither alone (clockwise round positive
-    height, a loss) nor joined to the limit (twice round the island, a repeat). Six starts:
-    the island's three, the rest's three (alone: clockwise round both probes)."""
-    starts = optimal.region_starts(_table(lambda a1, a2: 0.09 - (a1 - 0.3) ** 2 - a2**2), 1.0, 3)
-    windings = _windings(starts, np.array([[0.3, 0.0], [-0.5, 0.0]]))
-    assert len(starts) == 6
-    assert windings[1] == [1, 0] and windings[4] == [-1, -1]
+    assert windings[1] == [1, 0] and windings[4] == rest
     assert max(abs(w) for ws in windings for w in ws) == 1
 
 
