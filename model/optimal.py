@@ -193,7 +193,8 @@ def optimize_stroke(
     ``scale`` sizes the starts (:func:`starts`, rad), by default min(1, bound/1.5). The
     workflow's plans find the same optima in both regimes from any scale in [0.14, 2]
     (efficiency) or [0, 1] (displacement, which also starts from the sign regions).
-    ``candidates`` lists every distinct feasible local optimum found, best first."""
+    ``candidates`` lists every distinct feasible local optimum found, best first;
+    ``start_reach`` is the largest |α_i| any start reaches (rad), the search's local reach."""
     if kind not in ("efficiency", "displacement"):
         raise ValueError(f"objective kind must be 'efficiency' or 'displacement', got {kind!r}")
 
@@ -223,6 +224,8 @@ def optimize_stroke(
     initial = starts(objective.order, min(1.0, bound / 1.5) if scale is None else scale)
     if kind == "displacement":
         initial += region_starts(objective.table, bound, objective.order)
+    t = np.arange(4 * N_T) / (4 * N_T)  # a multiple of 4: a circle's samples reach its radius
+    reach = max(float(np.max(np.abs(to_stroke(p).position(t)))) for p in initial)
     for p0 in initial:
         res = minimize(fun, p0, **local)
         iterations += int(res.nit)
@@ -239,6 +242,7 @@ def optimize_stroke(
         "candidates": [p.reshape(-1, 2) for p in ranked],
         "estimate": -min(found),
         "iterations": iterations,
+        "start_reach": reach,
         "wall_time": time.perf_counter() - t0,
         "evaluations": objective.evaluations,
     }
@@ -479,6 +483,7 @@ def describe(
         "dimensionless_efficiency": c_tow * exact["efficiency"] ** 2,
         "estimate": estimate,
         "iterations": run["iterations"],
+        "start_reach": run["start_reach"],
         "wall_time": run["wall_time"],
         "pinched": is_pinched(samples),
         "crossed": is_crossed(samples),

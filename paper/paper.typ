@@ -173,8 +173,9 @@ At low Re the speed-optimal stroke reaches $d slash S = #r(so.efficiency.efficie
 for the best Purcell square (#r(so.best_purcell_square.amplitude, d: 2) rad); the height-function
 estimate was #r(so.efficiency.estimate.efficiency, d: 4). #if beaten.len() > 0 {
   let (name, best) = beaten.at(-1)
-  [The search is local, from circles and ellipses of at most 1.2 rad, and the best #name
-  (#r(best.amplitude, d: 2) rad) #if best.amplitude > 1.2 [lies beyond its reach] else [escapes it]#if best.amplitude > calc.pi / 2 [, in shapes where the outer links fold back over the
+  let reach = so.efficiency.start_reach
+  [The search is local, from circles and ellipses of at most #r(reach, d: 2) rad, and the best
+  #name (#r(best.amplitude, d: 2) rad) #if best.amplitude > reach [lies beyond its reach] else [escapes it]#if best.amplitude > calc.pi / 2 [, in shapes where the outer links fold back over the
   middle one].]
 } Its dimensionless efficiency is
 #r(so.efficiency.dimensionless_efficiency, d: 4). #if so.efficiency.pinched [It is pinched at the

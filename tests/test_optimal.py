@@ -227,6 +227,12 @@ def test_time_reversal_and_symmetry(low_re):
     )
 
 
+def test_an_efficiency_search_reaches_as_far_as_its_largest_circle(low_re):
+    """It starts from circles and ellipses only (radii 0.4, 0.8, 1.2 and semi-axes 1, 0.5,
+    times the scale 1 here): the farthest any start reaches is the largest circle's radius."""
+    assert low_re[3]["start_reach"] == pytest.approx(1.2, rel=1e-15, abs=0)
+
+
 @pytest.mark.slow  # six searches, three of them for the largest displacement: 20–30 s
 def test_the_optimum_does_not_depend_on_the_starts_size(low_re):
     """The starts' scale only seeds the search: from the default (min(1, bound/1.5)) and
@@ -236,6 +242,7 @@ def test_the_optimum_does_not_depend_on_the_starts_size(low_re):
     for scale in (None, 0.5, 0.15):
         again = optimal.optimize_stroke(objective, "efficiency", np.pi, scale)
         assert again["estimate"] == pytest.approx(run["estimate"], rel=1e-9)
+        assert again["start_reach"] == pytest.approx(1.2 * (scale or 1), rel=1e-15, abs=0)
     best = [
         optimal.optimize_stroke(objective, "displacement", 1.5, s)["estimate"]
         for s in (None, 0.5, 0.0)
@@ -496,7 +503,9 @@ def test_a_search_counts_every_starts_iterations_from_starts_of_the_default_scal
     models, monkeypatch
 ):
     """``iterations`` is the sum over the starts of each local search's SLSQP iterations;
-    without a scale the starts are sized min(1, bound/1.5)."""
+    without a scale the starts are sized min(1, bound/1.5). ``start_reach`` is the largest
+    |α_i| of a start: the largest circle's radius 1.2·scale among the circles and ellipses
+    (semi-axes 1 and 0.5·scale), at most the bound with the sign regions' loops."""
     from scipy.optimize import minimize
 
     iterations, scales = [], []
@@ -521,6 +530,7 @@ def test_a_search_counts_every_starts_iterations_from_starts_of_the_default_scal
         assert scales[-1] == pytest.approx(scale, rel=1e-15, abs=0)
         assert len(iterations) == 6 + len(optimal.region_starts(table, bound, 2))
         assert run["iterations"] == sum(iterations) > 0
+        assert 1.2 * scale <= run["start_reach"] <= bound
 
 
 def test_an_unknown_objective_is_refused(low_re_objective):
@@ -573,7 +583,7 @@ def test_describe_records_the_stroke_its_exact_figures_and_its_shape(low_re_obje
     c = np.zeros((5, 2))
     c[0] = (0.1, -0.05)
     c[1:3] = _ellipse((0, 0), (1.0, 0.4), 35.0, n=4, phase=0.0)[[0, 1]]  # cos, sin rows
-    estimate, run = {"dx": 0.123}, {"iterations": 17, "wall_time": 2.5}
+    estimate, run = {"dx": 0.123}, {"iterations": 17, "start_reach": 1.1, "wall_time": 2.5}
     d = optimal.describe(n, coords, c, estimate, 1e-10, 3.0, run)
     stroke = strokes.Fourier(c[0], c[1::2], c[2::2])
     assert d["coefficients"] == {
@@ -590,7 +600,12 @@ def test_describe_records_the_stroke_its_exact_figures_and_its_shape(low_re_obje
     assert d["pathlength"] == pytest.approx(length, rel=1e-12, abs=0)
     assert d["efficiency"] == d["distance"] / d["pathlength"]
     assert d["dimensionless_efficiency"] == 3.0 * d["efficiency"] ** 2
-    assert (d["estimate"], d["iterations"], d["wall_time"]) == (estimate, 17, 2.5)
+    assert (d["estimate"], d["iterations"], d["start_reach"], d["wall_time"]) == (
+        estimate,
+        17,
+        1.1,
+        2.5,
+    )
     samples = np.array(d["samples"])
     np.testing.assert_array_equal(samples, stroke.position(np.arange(256) / 256))
     assert d["crossed"] is False and d["pinched"] is False and d["hull_deficit"] < 1e-12
