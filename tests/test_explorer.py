@@ -171,19 +171,81 @@ def test_data_script_round_trip_and_refusals(tmp_path):
     path = tmp_path / "d.js"
     explorer_data.write("low_re", data, path)
     name, back = explorer_data.read(path)
-    assert name == "low_re" and back["parameters"] == json.loads(json.dumps(data["parameters"]))
-    # the primitive P(α1, α2) = ∫₀^α1 h(s, α2) ds against adaptive quadrature of the exact h
-    n, axis = 11, Grid(11).axis
-    p = np.frombuffer(b64decode(back["optimized"]["total_primitive"]["x"]), "<f4").reshape(n, n)
-    for i2, i1 in ((2, 9), (7, 1), (5, 5), (10, 0)):
-        exact = quad(
-            lambda s, a2=axis[i2]: coords.height_functions(numeric, s, a2).total[0], 0, axis[i1]
-        )[0]
-        assert p[i2, i1] == pytest.approx(exact, rel=1e-6, abs=1e-7)
-    for bad in ("alert(1)\n", path.read_text().replace("]", ")", 1), path.read_text()[:-3]):
+    assert (name, back) == ("low_re", json.loads(json.dumps(data)))
+    text = path.read_text()
+    head = text[: text.index("=", text.index("]")) + 2]  # the registration, up to the value
+    for bad in (
+        "alert(1)\n",
+        text.replace("]", ")", 1),
+        text[:-3],
+        head.replace('["low_re"]', "[3]") + json.dumps(data) + ";\n",  # a name not a string
+        head + "[1];\n",  # data not an object
+        head + json.dumps({k: v for k, v in data.items() if k != "optimized"}) + ";\n",
+    ):
         path.write_text(bad)
         with pytest.raises(ValueError, match="is not an explorer data script"):
             explorer_data.read(path)
+
+
+def _unpack(text: str, dtype: str = "<f4") -> np.ndarray:
+    return np.frombuffer(b64decode(text), dtype)
+
+
+def test_data_arrays_are_the_models_own(tabulated):
+    """Every array a case's data carries, decoded, against the model it was made from: the
+    optimized fields, curl and total height functions at each node [i2, i1] (evaluated there
+    one shape at a time), their α1-primitives against adaptive quadrature, β on the
+    optimization grid, the optimal strokes and joint limit passed through; a coupled model's
+    table nodes and values bit for bit and its link bodies. float32 arrays: 6–7 digits."""
+    record = {
+        "objectives": {"efficiency": {"coefficients": {"mean": [0.1, 0], "cos": [[1, 0]]}}},
+        "joint_limit": 1.25,
+    }
+    numeric = connection("low_re", VARIANTS["low_re"])
+    coords = optimize(numeric, Grid(9, 2.5))
+    params = resolve("low_re", **VARIANTS["low_re"])
+    data = explorer_data.export("low_re", params, numeric, coords, record, 7)
+    assert (data["regime"], data["parameters"]) == ("low_re", params)
+    assert data["optimal_strokes"] == {"efficiency": {"mean": [0.1, 0], "cos": [[1, 0]]}}
+    assert data["optimal_strokes_joint_limit"] == 1.25
+    assert "connection_table" not in data and "bodies" not in data
+    opt = data["optimized"]
+    axis = Grid(7, 2.5).axis
+    assert (opt["points"], opt["half_width"]) == (7, 2.5)
+    names = ("x", "y", "theta")
+    for i2, i1 in ((0, 6), (5, 1), (3, 3)):
+        hf = coords.height_functions(numeric, axis[i1], axis[i2])
+        for k, n in enumerate(names):
+            for kind in ("curl", "total"):
+                value = getattr(hf, kind)[k]
+                got = _unpack(opt[kind][n]).reshape(7, 7)[i2, i1]
+                assert got == pytest.approx(value, rel=1e-6, abs=1e-7), (kind, n)
+                exact = quad(
+                    lambda s, a2=axis[i2], k=k, kind=kind: getattr(
+                        coords.height_functions(numeric, s, a2), kind
+                    )[k],
+                    0,
+                    axis[i1],
+                )[0]
+                got = _unpack(opt[f"{kind}_primitive"][n]).reshape(7, 7)[i2, i1]
+                assert got == pytest.approx(exact, rel=1e-6, abs=1e-7), (kind, n)
+            for j in (0, 1):
+                got = _unpack(opt["fields"][f"{n}_{j + 1}"]).reshape(7, 7)[i2, i1]
+                assert got == pytest.approx(hf.fields[k, j], rel=1e-6, abs=1e-7), (n, j)
+    beta = data["beta"]
+    assert (beta["points"], beta["half_width"]) == (9, 2.5)
+    for n in names:
+        want = getattr(coords, f"beta_{n}").astype("<f4").ravel()
+        np.testing.assert_array_equal(_unpack(beta[n]), want)
+    _, table = tabulated
+    params = resolve("high_re", **DECOUPLED)
+    data = explorer_data.export("high_re", params, table, optimize(table, Grid(5, 1)), {}, 5)
+    assert (data["optimal_strokes"], data["optimal_strokes_joint_limit"]) == ({}, None)
+    np.testing.assert_array_equal(_unpack(data["connection_table"]["nodes"], "<f8"), table.axis)
+    geometry = _unpack(data["connection_table"]["geometry"], "<f8")
+    np.testing.assert_array_equal(geometry, table.geometry_at_nodes().ravel())
+    a = (1 - params["joint_gap"] / 2) * params["length"] / 6  # equal links: half-length 1/6
+    assert data["bodies"] == pytest.approx([a, a / params["aspect_ratio"]], rel=1e-15, abs=0)
 
 
 def _stroke_file(tmp_path, record) -> Path:
