@@ -8,8 +8,11 @@ P(α1, α2) = ∫₀^α1 h(s, α2) ds, so that the page gets the signed area int
 function over a loop as the line integral ∮ P dα2 (Green; the BVI and its Lie-bracket
 correction). Also β of the optimized frame (the optimization grid) and the case's optimal
 strokes (Fourier coefficients). These arrays are little-endian float32, base64: 6–7 digits,
-what a page displays. A coupled case adds its connection table (float64: the page integrates
-it exactly as the model does) and its link bodies' semi-axes.
+what a page displays. P, by 48-node Gauss–Legendre quadrature, has about six of them in x
+and y: measured within 1.1e-6 of the largest |P| against 200 nodes, both regimes' default
+cases at 61 points (those heights are only as smooth as the bicubic β; θ's is smooth). A
+coupled case adds its connection table (float64: the page integrates it exactly as the model
+does) and its link bodies' semi-axes.
 """
 
 import base64
@@ -25,7 +28,8 @@ from .connection import is_numeric
 from .coordinates import OptimizedCoordinates
 from .fields import Grid
 
-_GL = np.polynomial.legendre.leggauss(24)
+#: Gauss–Legendre nodes of the primitives' quadrature (benchmarks/explorer_quadrature.py)
+QUADRATURE_NODES = 48
 #: the global the data script assigns to (a classic script: pages opened from file:// cannot
 #: fetch or import modules)
 GLOBAL = "swimgeomData"
@@ -36,12 +40,15 @@ def _pack(a: np.ndarray, dtype: str = "<f4") -> str:
     return base64.b64encode(np.ascontiguousarray(a, dtype=dtype).tobytes()).decode("ascii")
 
 
-def tables(numeric, coords: OptimizedCoordinates, points: int) -> dict:
-    """The optimized-coordinate grids (see the module docstring), packed."""
+def tables(
+    numeric, coords: OptimizedCoordinates, points: int, nodes: int = QUADRATURE_NODES
+) -> dict:
+    """The optimized-coordinate grids (see the module docstring), packed; the primitives by
+    ``nodes``-point Gauss–Legendre quadrature."""
     grid = Grid(points, coords.grid.half_width)
     a1, a2 = grid.mesh()
     hf = coords.height_functions(numeric, a1, a2)
-    x, w = _GL
+    x, w = np.polynomial.legendre.leggauss(nodes)
     s = a1[..., None] * (x + 1) / 2  # Gauss nodes on [0, α1]
     inner = coords.height_functions(numeric, s, np.broadcast_to(a2[..., None], s.shape))
     out = {"points": points, "half_width": grid.half_width}

@@ -173,11 +173,17 @@ def test_data_script_round_trip_and_refusals(tmp_path):
     name, back = explorer_data.read(path)
     assert (name, back) == ("low_re", json.loads(json.dumps(data)))
     text = path.read_text()
+    explorer_data.write("low_re", dict(reversed(data.items())), path)  # keys in another order
+    assert path.read_text() == text  # the same bytes: results are reproducible files
+    least = {"regime": "low_re", "parameters": {}, "optimized": {}}  # the keys a page needs
+    explorer_data.write("x", least, path)
+    assert explorer_data.read(path) == ("x", least)
     head = text[: text.index("=", text.index("]")) + 2]  # the registration, up to the value
     for bad in (
         "alert(1)\n",
         text.replace("]", ")", 1),
         text[:-3],
+        text[:-2] + "\n\n",  # no closing ";": not what write made, though the JSON parses
         head.replace('["low_re"]', "[3]") + json.dumps(data) + ";\n",  # a name not a string
         head + "[1];\n",  # data not an object
         head + json.dumps({k: v for k, v in data.items() if k != "optimized"}) + ";\n",
