@@ -236,6 +236,12 @@ def study_point_cmd(args) -> int:
     missing = [k for k in args.varied if k not in params]
     if missing:
         raise ParameterError(f"--varied {missing[0]}: not a {args.regime} parameter")
+    unused = [k for k in args.varied if params[k] is None]  # no value: this model lacks it
+    if unused:
+        raise ParameterError(
+            f"--varied {unused[0]}: the {args.regime} model with "
+            f"hydrodynamics={params['hydrodynamics']} has none"
+        )
     given = {k: params[k] for k in dict.fromkeys(args.varied)}  # resolved, in study order
     groups = [g.strip() for g in args.quantities.split(",")]
     unknown = [g for g in groups if g not in study.QUANTITIES]
@@ -304,7 +310,9 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
 
     f = sub.add_parser("fields", help="connection fields and height functions, both coordinates")
     _common(f)
-    f.add_argument("--points", type=int, default=61, help="evaluation grid nodes per axis")
+    f.add_argument(
+        "--points", type=int, default=61, help="evaluation grid nodes per axis (default 61)"
+    )
     f.add_argument("--out", required=True, help="fields .npz to write")
     f.set_defaults(func=fields_cmd)
 
@@ -318,7 +326,10 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     _common(o)
     o.add_argument("--order", type=int, default=4, help="Fourier order (default 4)")
     o.add_argument(
-        "--joint-limit", type=float, default=1.5, help="|α_i| bound for max displacement"
+        "--joint-limit",
+        type=float,
+        default=1.5,
+        help="|α_i| bound for max displacement (default 1.5)",
     )
     o.add_argument(
         "--within-grid",
@@ -392,15 +403,32 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
         default=",".join(study.QUANTITIES),
         help=f"comma-separated groups of {', '.join(study.QUANTITIES)} (default all)",
     )
-    q.add_argument("--points", type=int, default=31, help="optimized-coordinate grid nodes")
-    q.add_argument("--half-width", type=float, default=np.pi, help="grid range ±W rad")
-    q.add_argument("--amplitudes", default="0.125:3.125:0.125", help="Purcell samples (rad)")
-    q.add_argument("--tolerance", type=float, default=1e-10, help="integration tolerance")
-    q.add_argument("--order", type=int, default=4, help="Fourier order of optimal strokes")
-    q.add_argument("--joint-limit", type=float, default=1.5, help="max-displacement |α_i| bound")
-    q.add_argument("--height-points", type=int, default=81, help="strokes' height table nodes")
     q.add_argument(
-        "--table-points", type=int, default=13, help="coupled models: connection table nodes"
+        "--points", type=int, default=31, help="optimized-coordinate grid nodes (default 31)"
+    )
+    q.add_argument("--half-width", type=float, default=np.pi, help="grid range ±W rad (default π)")
+    q.add_argument(
+        "--amplitudes",
+        default="0.125:3.125:0.125",
+        help="Purcell samples, rad (default 0.125:3.125:0.125)",
+    )
+    q.add_argument(
+        "--tolerance", type=float, default=1e-10, help="integration tolerance (default 1e-10)"
+    )
+    q.add_argument(
+        "--order", type=int, default=4, help="Fourier order of optimal strokes (default 4)"
+    )
+    q.add_argument(
+        "--joint-limit", type=float, default=1.5, help="max-displacement |α_i| bound (default 1.5)"
+    )
+    q.add_argument(
+        "--height-points", type=int, default=81, help="strokes' height table nodes (default 81)"
+    )
+    q.add_argument(
+        "--table-points",
+        type=int,
+        default=13,
+        help="coupled models: connection table nodes (default 13)",
     )
     q.add_argument("--out", required=True, help="JSON file of the point")
     q.set_defaults(func=study_point_cmd)
