@@ -5,6 +5,7 @@ themselves are tested against the physics elsewhere; here they are recorded, not
 
 import json
 from pathlib import Path
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -12,10 +13,8 @@ import yaml
 
 from swimgeom.cli import main, parser
 from swimgeom.derivation.parameters import canonical
-from swimgeom.hydrodynamics.table import build as build_table
 from swimgeom.model import analysis, cli, explorer_data, study
 from swimgeom.model.fields import Grid
-from swimgeom.model.formats import save_npz
 
 ROOT = Path(__file__).resolve().parents[1]
 LOW = canonical("low_re", drag_ratio=3.0)
@@ -37,14 +36,6 @@ def coords(tmp_path_factory):
     path = tmp_path_factory.mktemp("coords") / "oc.npz"
     argv = ["optimize", "low_re", "--param", "drag_ratio=3", "--points", "9"]
     assert main([*argv, "--half-width", "2", "--out", str(path)]) == 0
-    return path
-
-
-@pytest.fixture(scope="module")
-def table(tmp_path_factory):
-    """A high-Re decoupled connection table (5 nodes per axis: fast; the domain is its own)."""
-    path = tmp_path_factory.mktemp("table") / "connection_table.npz"
-    save_npz(path, **build_table("high_re", DECOUPLED, 5, workers=1))
     return path
 
 
@@ -145,18 +136,21 @@ def test_each_step_gets_what_it_was_given(tmp_path, coords, calls, capsys):
     assert capsys.readouterr().out == ""
 
 
-def test_optimize_gets_its_grid_and_table(tmp_path, table, calls, capsys):
+def test_optimize_gets_its_grid_and_table(tmp_path, calls, capsys, monkeypatch):
     """The closed forms' grid spans ±π by default; a table's grid spans the table's domain,
-    up to which --half-width may reach (to rounding) and not beyond."""
+    up to which --half-width may reach (to rounding) and not beyond. The table is loaded
+    for the parameters given (here a stand-in: loading is tested with the tables)."""
     out = tmp_path / "oc.npz"
     assert main(["optimize", "low_re", "--param", "drag_ratio=3", "--out", str(out)]) == 0
     assert calls[-1] == ("optimize", ("low_re", LOW, Grid(31, np.pi), out, None))
-    high = ["optimize", "high_re", "--param", "hydrodynamics=decoupled", "--table", str(table)]
+    limit, loaded = 1.25, []
+    table = SimpleNamespace(half_width=limit)
+    monkeypatch.setattr(cli, "connection", lambda *args: loaded.append(args) or table)
+    high = ["optimize", "high_re", "--param", "hydrodynamics=decoupled", "--table", "t.npz"]
     assert main([*high, "--points", "5", "--out", str(out)]) == 0
-    regime, params, grid, path, numeric = calls[-1][1]
-    assert (regime, params, path) == ("high_re", canonical("high_re", **DECOUPLED), out)
-    limit = numeric.half_width
-    assert grid == Grid(5, limit) and 1 < limit < np.pi
+    params = canonical("high_re", **DECOUPLED)
+    assert loaded == [("high_re", params, Path("t.npz"))]
+    assert calls[-1] == ("optimize", ("high_re", params, Grid(5, limit), out, table))
     assert main([*high, "--half-width", repr(limit * (1 + 1e-13)), "--out", str(out)]) == 0
     assert calls[-1][1][2] == Grid(31, limit * (1 + 1e-13))
     count = len(calls)
@@ -251,9 +245,9 @@ def test_explorer_data_records_the_case_and_its_strokes(tmp_path, coords, capsys
     assert (data["optimized"]["points"], data["optimized"]["half_width"]) == (5, 2.0)
     assert data["optimal_strokes"] == {"efficiency": {"mean": [0, 0]}}
     assert data["optimal_strokes_joint_limit"] == 1.25
-    assert main(["explorer-data", *p, "--name", "bare"]) == 0
+    assert main(["explorer-data", *p, "--name", "bare", "--points", "3"]) == 0
     name, data = explorer_data.read(out)
-    assert (name, data["optimized"]["points"], data["optimal_strokes"]) == ("bare", 61, {})
+    assert (name, data["optimized"]["points"], data["optimal_strokes"]) == ("bare", 3, {})
     out.unlink()
     for bad, message in (
         ({**strokes, "parameters": canonical("low_re")}, "was made for other parameters"),
