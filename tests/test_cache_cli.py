@@ -1,7 +1,9 @@
 """Cache behaviour and the `swimgeom inspect` / `codegen` command line."""
 
 import json
+import math
 import os
+import re
 import subprocess
 import sys
 import time
@@ -55,25 +57,108 @@ def test_inspect_at_json(capsys):
     assert b[2][0] != pytest.approx(c[2][0])
 
 
-@pytest.mark.parametrize("fmt", ["pretty", "latex", "srepr", "c", "python"])
-def test_inspect_formats(capsys, fmt):
-    assert (
-        main(
-            [
-                "inspect",
-                "low_re",
-                "--entry",
-                "theta,alpha1",
-                "--format",
-                fmt,
-                "--param",
-                "drag_ratio=3",
-            ]
+LOW_GIVEN = {"length": 1.3, "link_ratio": 1.7, "drag_ratio": 3.0, "drag_coefficient": 0.7}
+ENTRIES = [(i, j) for i in ("x", "y", "theta") for j in ("alpha1", "alpha2")]
+
+
+def _inspect(capsys, *argv) -> str:
+    assert main(["inspect", *argv]) == 0
+    return capsys.readouterr().out
+
+
+def _given(params: dict) -> list[str]:
+    return [a for k, v in params.items() for a in ("--param", f"{k}={v}")]
+
+
+@pytest.mark.parametrize("fmt", ["python", "c", "srepr"])
+def test_inspect_prints_the_connection_the_model_evaluates(capsys, fmt):
+    """With every parameter given, each printed entry is a closed form in α1, α2 alone whose
+    value at a shape is the generated model's A there (the python and C text evaluated as
+    Python, the srepr one rebuilt by SymPy)."""
+    import math
+
+    import sympy as sp
+
+    from swimgeom.derivation.numeric import numeric_swimmer
+
+    shape = {"alpha1": 0.4, "alpha2": -1.1}
+    want = numeric_swimmer("low_re", **LOW_GIVEN).connection(*shape.values())
+    names = {"math": math, "sin": math.sin, "cos": math.cos, "pow": pow, "sqrt": math.sqrt}
+    for k, (row, col) in enumerate(ENTRIES):
+        text = _inspect(
+            capsys, "low_re", *_given(LOW_GIVEN), "--entry", f"{row},{col}", "--format", fmt
         )
-        == 0
+        if fmt == "srepr":
+            e = eval(text, vars(sp))
+            assert {s.name for s in e.free_symbols} <= set(shape)
+            value = float(e.subs({sp.Symbol(n, real=True): v for n, v in shape.items()}))
+        else:
+            assert ("math.sin" in text) == (fmt == "python") and "sin(alpha1)" in text
+            value = eval(text, {**names, **shape})
+        assert value == pytest.approx(want[divmod(k, 2)], rel=1e-12, abs=1e-15), (row, col)
+
+
+def test_inspect_prints_every_entry_labelled_and_substitutes_only_what_is_given(capsys):
+    """Without --entry: the six entries in order, each headed and as --entry prints it (pretty
+    by default). Only the symbols the given parameters determine are substituted: the high-Re
+    links' a is L (the paper's) unless the length fixes both."""
+    every = _inspect(capsys, "low_re", "--param", "drag_ratio=3")
+    parts = re.split(r"^(A\[\w+, \w+\] =)\n", every, flags=re.M)
+    assert parts[0] == "" and parts[1::2] == [f"A[{row}, {col}] =" for row, col in ENTRIES]
+    for body, (row, col) in zip(parts[2::2], ENTRIES, strict=True):
+        one = _inspect(capsys, "low_re", "--param", "drag_ratio=3", "--entry", f"{row},{col}")
+        assert body == one + "\n" and ("α₁" in one or "α₂" in one)
+    symbols = _inspect(capsys, "low_re", "--param", "drag_ratio=3", "--format", "srepr")
+    assert "Symbol('L'" in symbols and "Symbol('r'" not in symbols
+    assert "Symbol('lamda'" in symbols and "Symbol('k'" not in symbols  # k cancels from A
+    high = _inspect(capsys, "high_re", "--entry", "x,alpha1", "--format", "srepr")
+    assert "Symbol('a'" not in high and "Symbol('L'" in high and "Symbol('b'" in high
+    high = _inspect(
+        capsys, "high_re", "--entry", "x,alpha1", "--format", "srepr", "--param", "aspect_ratio=5"
     )
-    out = capsys.readouterr().out
-    assert out.strip() and "alpha" in out.replace("α", "alpha")
+    assert "Symbol('b'" not in high and "Symbol('L'" in high
+    latex = _inspect(capsys, "low_re", "--entry", "y,alpha2", "--format", "latex")
+    assert "\\sin{\\left(\\alpha_{1} \\right)}" in latex
+
+
+def test_inspect_angles_are_joint_angles(capsys):
+    for edge in (2 * math.pi, -2 * math.pi):
+        assert main(["inspect", "low_re", "--at", repr(edge), "0"]) == 0
+    capsys.readouterr()
+    for bad, message in (
+        (math.nextafter(2 * math.pi, 7), "|angle| ≤ 2π"),
+        ("nan", "|angle| ≤ 2π"),
+        ("one", "is not a number"),
+    ):
+        with pytest.raises(SystemExit):
+            main(["inspect", "low_re", "--at", str(bad), "0"])
+        assert message in capsys.readouterr().err
+
+
+def test_inspect_a_model_without_closed_form_solves_one_shape(capsys):
+    """hydrodynamics=decoupled|coupled: the solver's A and ∂A at --at, as JSON (the coupled
+    one with its resolution and measured accuracy); asking for a printed form is refused."""
+    from swimgeom.hydrodynamics import swimmer
+
+    for model, extra in (
+        ("decoupled", set()),
+        ("coupled", {"resolution", "resolution_unit", "accuracy"}),
+    ):
+        given = {"hydrodynamics": model, "joint_gap": 0.3}
+        record = json.loads(_inspect(capsys, "high_re", *_given(given), "--at", "0.5", "-0.2"))
+        assert set(record) == {"A", "dA"} | extra
+        geo, _, resolution, accuracy = swimmer("high_re", **given).solve(0.5, -0.2)
+        assert record["A"] == geo.A.tolist() and record["dA"] == geo.dA.tolist()
+        if extra:
+            assert (record["resolution"], record["accuracy"]) == (resolution, accuracy)
+            assert record["resolution_unit"] == "nodes per ellipse" and accuracy < 1e-8
+        for misuse in (
+            [],
+            ["--at", "0.5", "-0.2", "--format", "c"],
+            ["--at", "0.5", "-0.2", "--entry", "0,0"],
+        ):
+            assert main(["inspect", "high_re", *_given(given), *misuse]) == 2
+            assert f"hydrodynamics={model} has no closed form" in capsys.readouterr().err
 
 
 @pytest.mark.parametrize(
