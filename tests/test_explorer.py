@@ -8,6 +8,7 @@ import json
 import subprocess
 from base64 import b64decode
 from pathlib import Path
+from types import SimpleNamespace
 from urllib.parse import quote
 
 import numpy as np
@@ -352,6 +353,59 @@ def test_integrate_stroke_refuses_bad_files(tmp_path, capsys, record, message):
     err = capsys.readouterr().err
     assert "swimgeom integrate-stroke: error:" in err and message in err, err
     assert len(err.strip().splitlines()) == 1
+
+
+def test_integrate_stroke_bounds_its_work_and_refuses_what_is_not_a_stroke(
+    tmp_path, capsys, monkeypatch
+):
+    """However many pieces a stroke has, its integration may use about 2²¹ Magnus intervals
+    in all (at least 256 per piece), at the tolerance given in body lengths; a file over
+    8 MiB, not JSON, or with parameters that are not an object is refused unread or unrun."""
+    from swimgeom.model import cli as model_cli
+
+    made = []
+
+    def record(velocity, stroke, tol, max_intervals):
+        made.append((len(stroke.breaks) - 1, tol, max_intervals))
+        return SimpleNamespace(displacement=np.zeros(3))
+
+    monkeypatch.setattr(gait, "integrate", record)
+    ring = np.linspace(0, 2 * np.pi, 10000, endpoint=False)
+    path = tmp_path / "stroke.json"
+    for count in (4, 2000, 10000):
+        vertices = np.stack([np.cos(ring[:: 10000 // count]), np.sin(ring[:: 10000 // count])])
+        stroke = {"kind": "polygon", "vertices": vertices.T.tolist()}
+        given = {"length": 1.3}
+        path.write_text(
+            json.dumps(
+                {"swimgeom_stroke": 1, "regime": "low_re", "parameters": given, "stroke": stroke}
+            )
+        )
+        assert cli_main(["integrate-stroke", str(path), "--tolerance", "1e-9"]) == 0
+    assert made == [
+        (4, pytest.approx(1.3e-9, rel=1e-15, abs=0), model_cli.MAX_STROKE_INTERVALS // 4),
+        (2000, pytest.approx(1.3e-9, rel=1e-15, abs=0), 2**21 // 2000),
+        (10000, pytest.approx(1.3e-9, rel=1e-15, abs=0), 256),
+    ]
+    assert model_cli.MAX_STROKE_INTERVALS == 2**21
+    capsys.readouterr()
+    limit = model_cli.MAX_STROKE_BYTES
+    assert limit == 8 * 2**20
+    for content, message in (
+        (b" " * (limit + 1), f"{path} is larger than 8 MiB: not a stroke"),
+        (b" " * limit, f"{path} is not JSON"),  # read: not over the limit
+        (b"\xff{}", f"{path} is not JSON"),
+        (b"{", f"{path} is not JSON"),
+        (
+            b'{"swimgeom_stroke": 1, "regime": "low_re", "parameters": [1]}',
+            "parameters must be an object",
+        ),
+    ):
+        path.write_bytes(content)
+        assert cli_main(["integrate-stroke", str(path)]) == 2
+        err = capsys.readouterr().err
+        assert message in err and len(err.strip().splitlines()) == 1
+    assert len(made) == 3
 
 
 # ---------------------------------------------------------------- in the browser
