@@ -15,13 +15,16 @@ file in place and restores it after each mutant: do not edit or commit while it 
 With --session PATH the session is kept in PATH (and its test command and pytest cache beside
 it); a later run with the same PATH resumes its mutants not yet run, with the test command it
 was made with, provided the module is byte for byte the one it was made for. A run stopped
-by a signal can leave the mutant it was running in the file: `git checkout` it before resuming.
+by SIGINT or SIGTERM stops cosmic-ray and its test runs and puts the module back as it was;
+only SIGKILL can leave a mutant in the file (`git checkout` it before resuming).
 """
 
 import argparse
 import hashlib
+import os
 import random
 import shlex
+import signal
 import subprocess
 import sys
 import tempfile
@@ -48,7 +51,25 @@ def _tally(session: Path) -> tuple[int, int, int]:
     return len(ran) + pending, len(ran), survived
 
 
+def _start(command, **kwargs) -> subprocess.Popen:
+    """A child in its own process group, so that :func:`_stop` reaches its children too."""
+    return subprocess.Popen(command, cwd=REPO, start_new_session=True, **kwargs)
+
+
+def _stop(child: subprocess.Popen) -> None:
+    """End a child's whole process group if it still runs (SIGTERM, then SIGKILL after 30 s)."""
+    if child.poll() is not None:
+        return
+    os.killpg(child.pid, signal.SIGTERM)
+    try:
+        child.wait(timeout=30)
+    except subprocess.TimeoutExpired:
+        os.killpg(child.pid, signal.SIGKILL)
+        child.wait()
+
+
 def main() -> None:
+    signal.signal(signal.SIGTERM, lambda *_: sys.exit("stopped (SIGTERM)"))
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("module", help="a Python file of the repository to mutate")
     p.add_argument("--sample", type=int, default=30, help="mutants to run (default 30)")
@@ -89,7 +110,12 @@ def main() -> None:
                 f"{shlex.quote(sys.executable)} -m pytest -x -q"
                 f" -o cache_dir={shlex.quote(str(cache))} {args.tests}"
             )
-        if subprocess.run(command, shell=True, cwd=REPO, capture_output=True).returncode:
+        baseline = _start(command, shell=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        try:
+            baseline.wait()
+        finally:
+            _stop(baseline)
+        if baseline.returncode:
             sys.exit(f"the unmutated tests fail: {command}")
         if resume:
             sampled, done, _ = _tally(session)
@@ -119,15 +145,21 @@ def main() -> None:
                 f" asked for, running {len(keep)}",
                 flush=True,
             )
-        run = subprocess.Popen([*COSMIC_RAY, "exec", str(config), str(session)], cwd=REPO)
-        while run.poll() is None:
-            time.sleep(30)
-            try:  # cosmic-ray writes the session meanwhile: a read may find it locked
-                sampled, done, survived = _tally(session)
-            except OperationalError as e:
-                print(f"  (progress not read this time: {e.orig})", flush=True)
-                continue
-            print(f"  {done} of {sampled} done, {survived} survived", flush=True)
+        original = module.read_bytes()
+        run = _start([*COSMIC_RAY, "exec", str(config), str(session)])
+        try:
+            while run.poll() is None:
+                time.sleep(30)
+                try:  # cosmic-ray writes the session meanwhile: a read may find it locked
+                    sampled, done, survived = _tally(session)
+                except OperationalError as e:
+                    print(f"  (progress not read this time: {e.orig})", flush=True)
+                    continue
+                print(f"  {done} of {sampled} done, {survived} survived", flush=True)
+        finally:
+            if run.poll() is None:  # stopped: end the mutant's test run, put the module back
+                _stop(run)
+                module.write_bytes(original)
         if run.returncode:
             sys.exit(f"cosmic-ray exec failed ({run.returncode})")
         lines = module.read_text().splitlines()
