@@ -95,6 +95,31 @@ def test_defaults_are_the_workflows():
     assert (got["varied"], got["param"], got["table"]) == ([], [], None)
 
 
+REQUIRED = {  # each command's required options, given as the workflow gives them
+    "optimize": ["low_re", "--out", "o"],
+    "fields": ["low_re", "--coordinates", "c", "--out", "o"],
+    "shapes": ["low_re", "--coordinates", "c", "--shape", "0,0", "--out", "o"],
+    "strokes": ["low_re", "--coordinates", "c", "--out", "o"],
+    "sweep": ["low_re", "--coordinates", "c", "--out", "o", "--summary", "s"],
+    "explorer-data": ["low_re", "--coordinates", "c", "--name", "n", "--out", "o"],
+    "study-point": ["low_re", "--out", "o"],
+    "study-table": ["p.json", "--out", "o", "--meta", "m"],
+}
+
+
+@pytest.mark.parametrize("command", REQUIRED)
+def test_a_command_without_a_required_option_is_refused(command, capsys):
+    """Leaving out any one of them is refused by the parser, naming it; with all, it parses."""
+    argv = REQUIRED[command]
+    parser().parse_args([command, *argv])
+    for k, item in enumerate(argv):
+        if item.startswith("--"):
+            with pytest.raises(SystemExit) as e:
+                parser().parse_args([command, *argv[:k], *argv[k + 2 :]])
+            assert e.value.code == 2
+            assert f"the following arguments are required: {item}" in capsys.readouterr().err
+
+
 def test_stated_defaults_are_the_parsers():
     """Where an option's help states its default, the parser has that default (None: the
     command resolves it, as the help says)."""
@@ -293,7 +318,7 @@ def test_study_point_gets_its_design_and_settings(tmp_path, calls, capsys):
     [
         (["--varied", "speed"], "--varied speed: not a low_re parameter"),
         (
-            ["--varied", "aspect_ratio"],
+            ["--varied", "aspect_ratio", "--varied", "joint_gap"],
             "--varied aspect_ratio: the low_re model with hydrodynamics=paper has none",
         ),
         (["--quantities", "purcell,speed"], "--quantities 'speed': expected some of purcell"),
