@@ -316,12 +316,15 @@ def test_study_point_gets_its_design_and_settings(tmp_path, calls, capsys):
 @pytest.mark.parametrize(
     "argv,message",
     [
-        (["--varied", "speed"], "--varied speed: not a low_re parameter"),
+        (["--varied", "speed", "--varied", "colour"], "--varied speed: not a low_re parameter"),
         (
             ["--varied", "aspect_ratio", "--varied", "joint_gap"],
             "--varied aspect_ratio: the low_re model with hydrodynamics=paper has none",
         ),
-        (["--quantities", "purcell,speed"], "--quantities 'speed': expected some of purcell"),
+        (
+            ["--quantities", "purcell,speed,colour"],
+            "--quantities 'speed': expected some of purcell",
+        ),
         (["--points", "3"], "--points 3: optimized coordinates need at least 4 nodes"),
         (["--amplitudes", "0.5,3"], "amplitudes '0.5,3' must lie in [0, 2] rad"),
         (["--joint-limit", "2.5"], "amplitudes '2.5' must lie in [0, 2] rad"),
