@@ -371,21 +371,22 @@ def test_integrate_stroke_bounds_its_work_and_refuses_what_is_not_a_stroke(
 
     monkeypatch.setattr(gait, "integrate", record)
     ring = np.linspace(0, 2 * np.pi, 10000, endpoint=False)
-    path = tmp_path / "stroke.json"
-    for count in (4, 2000, 10000):
+    records = [{"kind": "fourier", "mean": [0, 0], "cos": [[1, 0]], "sin": [[0, -1]]}]
+    for count in (4, 5, 2000, 10000):  # polygons of so many pieces
         vertices = np.stack([np.cos(ring[:: 10000 // count]), np.sin(ring[:: 10000 // count])])
-        stroke = {"kind": "polygon", "vertices": vertices.T.tolist()}
-        given = {"length": 1.3}
-        path.write_text(
-            json.dumps(
-                {"swimgeom_stroke": 1, "regime": "low_re", "parameters": given, "stroke": stroke}
-            )
-        )
+        records.append({"kind": "polygon", "vertices": vertices.T.tolist()})
+    path = tmp_path / "stroke.json"
+    for stroke in records:
+        record = {"swimgeom_stroke": 1, "regime": "low_re", "parameters": {"length": 1.3}}
+        path.write_text(json.dumps({**record, "stroke": stroke}))
         assert cli_main(["integrate-stroke", str(path), "--tolerance", "1e-9"]) == 0
+    tol = pytest.approx(1.3e-9, rel=1e-15, abs=0)
     assert made == [
-        (4, pytest.approx(1.3e-9, rel=1e-15, abs=0), model_cli.MAX_STROKE_INTERVALS // 4),
-        (2000, pytest.approx(1.3e-9, rel=1e-15, abs=0), 2**21 // 2000),
-        (10000, pytest.approx(1.3e-9, rel=1e-15, abs=0), 256),
+        (1, tol, 2**21),
+        (4, tol, 2**19),
+        (5, tol, 419430),
+        (2000, tol, 1048),
+        (10000, tol, 256),
     ]
     assert model_cli.MAX_STROKE_INTERVALS == 2**21
     capsys.readouterr()
@@ -405,7 +406,7 @@ def test_integrate_stroke_bounds_its_work_and_refuses_what_is_not_a_stroke(
         assert cli_main(["integrate-stroke", str(path)]) == 2
         err = capsys.readouterr().err
         assert message in err and len(err.strip().splitlines()) == 1
-    assert len(made) == 3
+    assert len(made) == 5
 
 
 # ---------------------------------------------------------------- in the browser
