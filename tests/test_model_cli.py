@@ -176,8 +176,9 @@ def test_optimize_gets_its_grid_and_table(tmp_path, calls, capsys, monkeypatch):
     params = canonical("high_re", **DECOUPLED)
     assert loaded == [("high_re", params, Path("t.npz"))]
     assert calls[-1] == ("optimize", ("high_re", params, Grid(5, limit), out, table))
-    assert main([*high, "--half-width", repr(limit * (1 + 1e-13)), "--out", str(out)]) == 0
-    assert calls[-1][1][2] == Grid(31, limit * (1 + 1e-13))
+    for width in (limit * (1 + 1e-13), limit * (1 + 5e-13)):  # within 1e-12 relative
+        assert main([*high, "--half-width", repr(width), "--out", str(out)]) == 0
+        assert calls[-1][1][2] == Grid(31, width)
     count = len(calls)
     for width in (limit * (1 + 1e-11), 1.5 * limit):
         status, _, err = _run([*high, "--half-width", repr(width), "--out", str(out)], capsys)
@@ -229,8 +230,9 @@ def test_the_grid_limits_amplitudes_and_joint_angles(tmp_path, coords, calls, ca
     for limit in ("2.5", "2"):  # passed on as given: the step refuses what lies beyond
         status, out, _ = _run(["strokes", *p, "--joint-limit", limit], capsys)
         assert (status, out, calls[-1][1][4]) == (0, "", float(limit))
-    status, out, _ = _run(["strokes", *p, "--joint-limit", "2", "--within-grid"], capsys)
-    assert (status, out, calls[-1][1][4]) == (0, "", 2.0)
+    for limit in ("2", "1.1"):  # within the grid: as given, and nothing said
+        status, out, _ = _run(["strokes", *p, "--joint-limit", limit, "--within-grid"], capsys)
+        assert (status, out, calls[-1][1][4]) == (0, "", float(limit))
 
 
 @pytest.mark.parametrize(
