@@ -55,6 +55,9 @@ def test_inspect_at_json(capsys):
     assert main(["inspect", "high_re", "--at", "0.3", "0.2"]) == 0
     c = json.loads(capsys.readouterr().out)["A"]
     assert b[2][0] != pytest.approx(c[2][0])
+    assert main(["inspect", "high_re", "--at", "0", "0"]) == 0  # its x row evaluates to −0.0
+    text = capsys.readouterr().out
+    assert json.loads(text)["A"][0] == [0, 0] and "-0.0" not in text
 
 
 LOW_GIVEN = {"length": 1.3, "link_ratio": 1.7, "drag_ratio": 3.0, "drag_coefficient": 0.7}
@@ -111,7 +114,8 @@ def test_inspect_prints_every_entry_labelled_and_substitutes_only_what_is_given(
     symbols = _inspect(capsys, "low_re", "--param", "drag_ratio=3", "--format", "srepr")
     assert "Symbol('L'" in symbols and "Symbol('r'" not in symbols
     assert "Symbol('lamda'" in symbols and "Symbol('k'" not in symbols  # k cancels from A
-    high = _inspect(capsys, "high_re", "--entry", "x,alpha1", "--format", "srepr")
+    regime = "".join(["high", "_re"])  # a string built at run time, as argv's are
+    high = _inspect(capsys, regime, "--entry", "x,alpha1", "--format", "srepr")
     assert "Symbol('a'" not in high and "Symbol('L'" in high and "Symbol('b'" in high
     high = _inspect(
         capsys, "high_re", "--entry", "x,alpha1", "--format", "srepr", "--param", "aspect_ratio=5"
