@@ -61,6 +61,7 @@ def test_inspect_at_json(capsys):
 
 
 LOW_GIVEN = {"length": 1.3, "link_ratio": 1.7, "drag_ratio": 3.0, "drag_coefficient": 0.7}
+EVERY = {**LOW_GIVEN, "hydrodynamics": "paper", "drag_model": "rft"}  # named, though defaults
 ENTRIES = [(i, j) for i in ("x", "y", "theta") for j in ("alpha1", "alpha2")]
 
 
@@ -89,7 +90,7 @@ def test_inspect_prints_the_connection_the_model_evaluates(capsys, fmt):
     names = {"math": math, "sin": math.sin, "cos": math.cos, "pow": pow, "sqrt": math.sqrt}
     for k, (row, col) in enumerate(ENTRIES):
         text = _inspect(
-            capsys, "low_re", *_given(LOW_GIVEN), "--entry", f"{row},{col}", "--format", fmt
+            capsys, "low_re", *_given(EVERY), "--entry", f"{row},{col}", "--format", fmt
         )
         if fmt == "srepr":
             e = eval(text, vars(sp))
