@@ -18,6 +18,8 @@
 #let S = N.strokes
 #let r(x, d: 3) = str(calc.round(x, digits: d))
 #let pct(x) = str(calc.round(100 * x, digits: 2)) + " %"
+// a table as a float, like the figures: kept whole, placed where it fits
+#let float-table(caption, ..args) = figure(table(..args), placement: auto, caption: caption)
 // the circle and Purcell square that beat the low-Re speed-optimal stroke, if any (name, record)
 #let families = (("circle", S.low_re.best_circle), ("Purcell square", S.low_re.best_purcell_square))
 #let beaten = families.filter(b => b.at(1).efficiency >= S.low_re.efficiency.efficiency)
@@ -304,10 +306,11 @@ where the links come close (@fig13).
 
 *Slenderness.* As the spheroids get slender their drag ratio and rotational drag tend to
 resistive force theory's, slowly, like $1 slash ln(a slash b)$; the Purcell peaks follow
-(@fig16; "–": no peak among the sampled amplitudes of the valid shapes):
+(@fig16, @tab-slenderness; "–": no peak among the sampled amplitudes of the valid shapes).
 
 #let dash(x) = if x == none [–] else [#r(x, d: 4)]
-#align(center, table(
+#float-table(
+  [Slenderness: the spheroids' drag against resistive force theory's, and the Purcell peaks.],
   columns: 5,
   align: right,
   [$a slash b$], [drag ratio], [rotational drag / RFT's], [peak $Delta x$, decoupled], [peak $Delta x$, coupled],
@@ -315,7 +318,7 @@ resistive force theory's, slowly, like $1 slash ln(a slash b)$; the Purcell peak
     [#row.aspect_ratio], [#r(row.drag_ratio, d: 3)], [#r(row.rotational_ratio, d: 3)],
     dash(row.decoupled_peak_dx), dash(row.coupled_peak_dx),
   )).flatten(),
-))
+) <tab-slenderness>
 RFT ($r = 2$): peak #r(low.peak_dx, d: 4).
 
 #fig("fig16_slenderness") <fig16>
@@ -328,21 +331,24 @@ each other @raz2007comment, so hydrodynamic coupling is an unlikely cause. We ra
 optimization (Fourier order #cl.order) on the paper's RFT model at drag ratios
 #N.stroke_shapes.filter(c => c.parameters.hydrodynamics == "paper").map(c => c.parameters.drag_ratio).sorted().map(str).join(", "),
 on the decoupled spheroids and on the coupled ones, and measured how much of its convex hull
-each optimum leaves uncovered (0 for a convex loop; we call a loop pinched above 1 %):
+each optimum leaves uncovered (@tab-hull; 0 for a convex loop; we call a loop pinched above
+1 %).
 
 #let shapes = N.stroke_shapes
 #let model(c) = if c.parameters.hydrodynamics == "paper" [RFT, $r = #c.parameters.drag_ratio$] else [#c.parameters.hydrodynamics spheroids]
-#align(center, table(
+#float-table(
+  [The share of its convex hull each optimal stroke leaves uncovered.],
   columns: 3,
   align: (left, right, right),
   [model], [max $d slash S$], [max $Delta x$, $|alpha_i| <= #cl.joint_limit$ rad],
   ..shapes.map(c => (model(c), ..(c.efficiency, c.max_displacement).map(o => [#pct(o.hull_deficit)#if o.crossed [, crossed]]))).flatten(),
-))
+) <tab-hull>
 #let pinched_speed = shapes.filter(c => c.efficiency.pinched)
 #let pinched_limit = shapes.filter(c => c.max_displacement.pinched)
 #let crossed = shapes.filter(c => c.efficiency.crossed or c.max_displacement.crossed)
+#let which = if crossed.len() == shapes.len() [here, in every model] else [#crossed.map(c => model(c)).join(", ")]
 #if crossed.len() > 0 [
-  A crossed stroke (#crossed.map(c => model(c)).join(", ")) encloses shapes in both senses,
+  A crossed stroke (#which) encloses shapes in both senses,
   like a figure eight: it runs clockwise round negative x height and anticlockwise round
   positive, so both regions push it forwards; its hull deficit counts what it encloses in
   either sense. ]
@@ -359,7 +365,7 @@ each optimum leaves uncovered (0 for a convex loop; we call a loop pinched above
   order, with at most #pct(calc.max(..shapes.map(c => c.max_displacement.hull_deficit))) of
   its hull uncovered. ]
 We have not rebuilt Tam and Hosoi's own computation; what these models show is the table
-above (@fig17).
+@tab-hull (and @fig17).
 
 #fig("fig17_stroke_shapes") <fig17>
 
@@ -374,19 +380,20 @@ $d slash S$ and the largest $Delta x$ of a stroke within $|alpha_i| <= #N.study.
 (Fourier order #N.study.settings.stroke_order). For each $r$ the best $lambda$ is the vertex of
 the parabola in $ln lambda$ through the best sample and its neighbours; "±" is its distance
 to the maximum of the cubic through four samples, our measure of how well the grid locates
-it. The gain is over equal links ($lambda = 1$).
+it. The gain is over equal links ($lambda = 1$); @tab-design lists both.
 
 #let opt(r, q) = N.study.optima.find(o => o.drag_ratio == r and o.quantity == q)
 #let at(o) = if o.argmax == none [#o.sampled_argmax (sampled)] else [#r(o.argmax, d: 2) ± #pct(o.relative_accuracy)]
 #let gain(o) = if o.gain_over_default == none [–] else [+#pct(o.gain_over_default)]
 #let ratios = N.study.optima.map(o => o.drag_ratio).dedup()
 #let Q = ("purcell_peak_dx", "efficient_stroke_d_over_s", "max_displacement_distance")
-#align(center, table(
+#float-table(
+  [The best link-length ratio $lambda$ at each drag ratio, and its gain over equal links.],
   columns: 7,
   align: right,
   [$r$], [best $lambda$: Purcell peak], [gain], [best $lambda$: $d slash S$], [gain], [best $lambda$: max-$Delta x$ stroke's $d$], [gain],
   ..ratios.map(x => (([#x],) + Q.map(q => (at(opt(x, q)), gain(opt(x, q)))).flatten())).flatten(),
-))
+) <tab-design>
 #let p2 = N.study.optima.find(o => o.quantity == "purcell_peak_dx" and o.drag_ratio == 2.0)
 #let m2 = N.study.optima.find(o => o.quantity == "max_displacement_distance" and o.drag_ratio == 2.0)
 #let best(o) = if o.argmax == none { o.sampled_argmax } else { o.argmax }
