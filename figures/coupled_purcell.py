@@ -48,12 +48,12 @@ if limit is not None:
     ax.axvline(limit, color="k", lw=0.8, ls=":")
     ax.annotate(
         "links within half the gap\nof each other beyond",
-        xy=(limit, 0.97),
+        xy=(limit, 0.03),  # bottom left of the line: the sweeps pass above it there
         xycoords=("data", "axes fraction"),
         xytext=(-6, 0),
         textcoords="offset points",
         ha="right",
-        va="top",
+        va="bottom",
         fontsize=8,
     )
 ax.axhline(0, color="k", lw=0.5)

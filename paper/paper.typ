@@ -364,8 +364,8 @@ each optimum leaves uncovered (@tab-hull; 0 for a convex loop; we call a loop pi
   The stroke of largest displacement within the joint limit is convex too at this Fourier
   order, with at most #pct(calc.max(..shapes.map(c => c.max_displacement.hull_deficit))) of
   its hull uncovered. ]
-We have not rebuilt Tam and Hosoi's own computation; what these models show is the table
-@tab-hull (and @fig17).
+We have not rebuilt Tam and Hosoi's own computation; what these models show is in
+@tab-hull and @fig17.
 
 #fig("fig17_stroke_shapes") <fig17>
 
@@ -435,6 +435,9 @@ Purcell's stroke @becker2003self. We could not check their figure against a copy
 paper, so we do not quote it.
 
 #fig("fig18_design_study") <fig18>
+
+// every figure and table before the errata and references, not after them
+#place.flush()
 
 = Errata
 
