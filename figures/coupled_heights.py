@@ -24,7 +24,8 @@ for row, (k, unit) in enumerate(((0, "body lengths rad⁻²"), (2, "rad⁻¹")))
     for col, (data, title) in enumerate(((a, "decoupled"), (b, "coupled"))):
         height_map(axes[row, col], cou["alpha"], data, f"curl {FIELD[name]} ({unit})", vmax=common)
         shape_axes(axes[row, col], w, f"({'abcdef'[3 * row + col]}) {name} height, {title}")
-    height_map(axes[row, 2], cou["alpha"], b - a, f"coupled − decoupled ({unit})")
+    # two lines: the label is longer than the colour bar
+    height_map(axes[row, 2], cou["alpha"], b - a, f"coupled − decoupled\n({unit})")
     shape_axes(axes[row, 2], w, f"({'abcdef'[3 * row + 2]}) difference (own scale)")
 fig.suptitle(f"Hydrodynamic coupling: height functions in optimized coordinates ({bodies(cou)})")
 save(fig, snakemake.output)
