@@ -130,6 +130,7 @@ def test_optimum_beats_circles_and_squares_up_to_the_reversal(low_re):
             assert optimal.exact_evaluation(n, coords, stroke, 1e-9)["efficiency"] < best
 
 
+@pytest.mark.slow  # 98 exact integrations and three comparison runs: 5 s
 def test_best_circle_and_square_are_the_best_over_the_whole_range(low_re_objective):
     """The comparison's circle and square are the most efficient of their families over
     [0.05, bound], each the exact figures of its amplitude. The square's efficiency has two
