@@ -45,6 +45,21 @@ def test_self_operators_against_kress_quadrature(aspect, nodes):
     np.testing.assert_allclose(lhs, rhs, atol=1e-10 * np.abs(rhs).max())
 
 
+@pytest.mark.parametrize("aspect, nodes", [(2, 16), (10, 32), (10, 48), (50, 128)])
+def test_self_operator_has_the_ellipse_spectrum(aspect, nodes):
+    """The classical spectrum of an ellipse's double-layer (Neumann–Poincaré) operator in the
+    parametric angle t: K cos mt = −½ qᵐ cos mt and K sin mt = +½ qᵐ sin mt, q = (a − b)/(a + b)
+    (m = 0 is Gauss's −½), for every mode the nodes carry, the last ones included: the isolated
+    potentials of the Kress test hold modes 1 and 2 only."""
+    e = Ellipse(1.0, 1.0 / aspect, nodes)
+    q = (e.a - e.b) / (e.a + e.b)
+    for m in range(nodes // 2 + 1):
+        half = 0.5 * q**m
+        c, s = np.cos(m * e.t), np.sin(m * e.t)
+        np.testing.assert_allclose(e.self_double_layer @ c, -half * c, rtol=0, atol=1e-13)
+        np.testing.assert_allclose(e.self_double_layer @ s, half * s, rtol=0, atol=1e-13)
+
+
 @pytest.mark.parametrize("aspect", [2, 10, 50])
 def test_isolated_ellipse_added_mass(aspect):
     """One ellipse alone: πρb², πρa², πρ(a² − b²)²/8 to 1e-10 relative (ρ = 1)."""
