@@ -224,8 +224,7 @@ def optimize_stroke(
     initial = starts(objective.order, min(1.0, bound / 1.5) if scale is None else scale)
     if kind == "displacement":
         initial += region_starts(objective.table, bound, objective.order)
-    t = np.arange(4 * N_T) / (4 * N_T)  # a multiple of 4: a circle's samples reach its radius
-    reach = max(float(np.max(np.abs(to_stroke(p).position(t)))) for p in initial)
+    reach = max(float(np.max(sampled_peak(p.reshape(-1, 2)))) for p in initial)
     for p0 in initial:
         res = minimize(fun, p0, **local)
         iterations += int(res.nit)
@@ -265,14 +264,21 @@ def onto_limit(p: np.ndarray, bound: float) -> np.ndarray:
     return p * (bound / worst) if worst > bound else p
 
 
+def sampled_peak(c: np.ndarray) -> np.ndarray:
+    """The largest |α1| and |α2| (rad) of 4·N_T samples of the stroke with Fourier
+    coefficients c (rows 1, cos 2πt, sin 2πt, cos 4πt, …; columns α1, α2). A multiple of 4
+    samples: a circle's samples reach its radius."""
+    n = 4 * N_T
+    return np.max(np.abs(fourier_basis(len(c) // 2, np.arange(n) / n)[0] @ c), axis=0)
+
+
 def joint_peak(c: np.ndarray) -> np.ndarray:
-    """Upper bounds (rad) of max_t |α1(t)| and max_t |α2(t)| for Fourier coefficients c (rows
-    1, cos 2πt, sin 2πt, cos 4πt, …; columns α1, α2): the largest of 4·N_T samples plus
-    M Δt²/8, the most a curve with |α''| ≤ M can rise between samples Δt apart."""
+    """Upper bounds (rad) of max_t |α1(t)| and max_t |α2(t)| for Fourier coefficients c (as
+    :func:`sampled_peak`): the largest of its samples plus M Δt²/8, the most a curve with
+    |α''| ≤ M can rise between samples Δt apart."""
     n = 4 * N_T
     k = (np.arange(len(c)) + 1) // 2  # each row's order
-    slack = (2 * np.pi * k) ** 2 @ np.abs(c) / (8 * n**2)
-    return np.max(np.abs(fourier_basis(len(c) // 2, np.arange(n) / n)[0] @ c), axis=0) + slack
+    return sampled_peak(c) + (2 * np.pi * k) ** 2 @ np.abs(c) / (8 * n**2)
 
 
 def _slsqp(fun, x0, args=(), *, jac, bounds, constraints, max_iter, restarts=5, **_):
