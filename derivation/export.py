@@ -36,8 +36,6 @@ def codegen(args: argparse.Namespace) -> int:
 
 def add_command(sub: argparse._SubParsersAction) -> None:
     c = sub.add_parser("codegen", help="write the generated C99, numpy and JavaScript evaluators")
-    c.add_argument(
-        "--out", default="results/codegen", help="output folder (default results/codegen)"
-    )
+    c.add_argument("--out", default="results/codegen", help="output folder (default %(default)s)")
     c.add_argument("--regime", action="append", choices=REGIMES, help="default: both")
     c.set_defaults(func=codegen)

@@ -48,7 +48,9 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
         help="a model parameter (repeat for more); "
         + "; ".join(f"{r}: {', '.join(PARAMETERS[r])}" for r in REGIMES),
     )
-    t.add_argument("--points", type=int, default=33, help="Chebyshev nodes per axis (default 33)")
+    t.add_argument(
+        "--points", type=int, default=33, help="Chebyshev nodes per axis (default %(default)s)"
+    )
     t.add_argument("--workers", type=int, help="processes (default: all cores)")
     t.add_argument("--out", required=True, help="connection_table.npz to write")
     t.set_defaults(func=table_cmd)

@@ -299,7 +299,9 @@ def _common(p: argparse.ArgumentParser, coordinates: bool = True) -> None:
 def add_commands(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("optimize", help="optimized coordinates β(r) on a grid")
     _common(p, coordinates=False)
-    p.add_argument("--points", type=int, default=31, help="grid nodes per axis (default 31)")
+    p.add_argument(
+        "--points", type=int, default=31, help="grid nodes per axis (default %(default)s)"
+    )
     p.add_argument(
         "--half-width",
         type=float,
@@ -311,7 +313,10 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     f = sub.add_parser("fields", help="connection fields and height functions, both coordinates")
     _common(f)
     f.add_argument(
-        "--points", type=int, default=61, help="evaluation grid nodes per axis (default 61)"
+        "--points",
+        type=int,
+        default=61,
+        help="evaluation grid nodes per axis (default %(default)s)",
     )
     f.add_argument("--out", required=True, help="fields .npz to write")
     f.set_defaults(func=fields_cmd)
@@ -324,12 +329,12 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
 
     o = sub.add_parser("strokes", help="optimal strokes (efficiency, max displacement, ellipse)")
     _common(o)
-    o.add_argument("--order", type=int, default=4, help="Fourier order (default 4)")
+    o.add_argument("--order", type=int, default=4, help="Fourier order (default %(default)s)")
     o.add_argument(
         "--joint-limit",
         type=float,
         default=1.5,
-        help="|α_i| bound for max displacement (default 1.5)",
+        help="|α_i| bound for max displacement (default %(default)s)",
     )
     o.add_argument(
         "--within-grid",
@@ -340,7 +345,7 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
         "--tolerance",
         type=float,
         default=1e-10,
-        help="relative tolerance of the exact re-integration of each stroke (default 1e-10)",
+        help="relative tolerance of the exact re-integration of each stroke (default %(default)s)",
     )
     o.add_argument("--out", required=True, help="JSON file of the strokes found")
     o.set_defaults(func=strokes_cmd)
@@ -350,13 +355,13 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     s.add_argument(
         "--amplitudes",
         default="0:2.25:0.125",
-        help="START:STOP:STEP (inclusive) or a list a1,a2,… in radians (default 0:2.25:0.125)",
+        help="START:STOP:STEP (inclusive) or a list a1,a2,… in radians (default %(default)s)",
     )
     s.add_argument(
         "--tolerance",
         type=float,
         default=1e-10,
-        help="relative tolerance of the gait integration, in body lengths (default 1e-10)",
+        help="relative tolerance of the gait integration, in body lengths (default %(default)s)",
     )
     s.add_argument(
         "--within-grid",
@@ -371,7 +376,9 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     _common(e)
     e.add_argument("--strokes", help="optimal_strokes.json of the same case (optional)")
     e.add_argument("--name", required=True, help="the case's name in the page")
-    e.add_argument("--points", type=int, default=61, help="grid nodes per axis (default 61)")
+    e.add_argument(
+        "--points", type=int, default=61, help="grid nodes per axis (default %(default)s)"
+    )
     e.add_argument("--out", required=True, help="data script (.js) to write")
     e.set_defaults(func=explorer_data_cmd)
 
@@ -385,7 +392,7 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
         help="connection_table.npz of a coupled or decoupled model (results/<case>/)",
     )
     i.add_argument(
-        "--tolerance", type=float, default=1e-10, help="integration tolerance (default 1e-10)"
+        "--tolerance", type=float, default=1e-10, help="integration tolerance (default %(default)s)"
     )
     i.set_defaults(func=integrate_stroke_cmd)
 
@@ -404,31 +411,43 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
         help=f"comma-separated groups of {', '.join(study.QUANTITIES)} (default all)",
     )
     q.add_argument(
-        "--points", type=int, default=31, help="optimized-coordinate grid nodes (default 31)"
+        "--points",
+        type=int,
+        default=31,
+        help="optimized-coordinate grid nodes (default %(default)s)",
     )
     q.add_argument("--half-width", type=float, default=np.pi, help="grid range ±W rad (default π)")
     q.add_argument(
         "--amplitudes",
         default="0.125:3.125:0.125",
-        help="Purcell samples, rad (default 0.125:3.125:0.125)",
+        help="Purcell samples, rad (default %(default)s)",
     )
     q.add_argument(
-        "--tolerance", type=float, default=1e-10, help="integration tolerance (default 1e-10)"
+        "--tolerance", type=float, default=1e-10, help="integration tolerance (default %(default)s)"
     )
     q.add_argument(
-        "--order", type=int, default=4, help="Fourier order of optimal strokes (default 4)"
+        "--order",
+        type=int,
+        default=4,
+        help="Fourier order of optimal strokes (default %(default)s)",
     )
     q.add_argument(
-        "--joint-limit", type=float, default=1.5, help="max-displacement |α_i| bound (default 1.5)"
+        "--joint-limit",
+        type=float,
+        default=1.5,
+        help="max-displacement |α_i| bound (default %(default)s)",
     )
     q.add_argument(
-        "--height-points", type=int, default=81, help="strokes' height table nodes (default 81)"
+        "--height-points",
+        type=int,
+        default=81,
+        help="strokes' height table nodes (default %(default)s)",
     )
     q.add_argument(
         "--table-points",
         type=int,
         default=13,
-        help="coupled models: connection table nodes (default 13)",
+        help="coupled models: connection table nodes (default %(default)s)",
     )
     q.add_argument("--out", required=True, help="JSON file of the point")
     q.set_defaults(func=study_point_cmd)

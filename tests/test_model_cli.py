@@ -121,15 +121,15 @@ def test_a_command_without_a_required_option_is_refused(command, capsys):
 
 
 def test_stated_defaults_are_the_parsers():
-    """Where an option's help states its default, the parser has that default (None: the
-    command resolves it, as the help says)."""
+    """Where an option's help, as --help prints it, states its default, the parser has that
+    default (None: the command resolves it, as the help says)."""
     import argparse
 
     checked = 0
     sub = next(a for a in parser()._actions if isinstance(a, argparse._SubParsersAction))
     for command, p in sub.choices.items():
         for action in p._actions:
-            text = action.help or ""
+            text = p._get_formatter()._expand_help(action) if action.help else ""
             if "(default " in text and action.default is not None and "default all" not in text:
                 stated = text.split("(default ")[1].split(")")[0].split(",")[0]
                 stated = {"π": str(np.pi)}.get(stated, stated)
