@@ -79,8 +79,6 @@ def test_inspect_prints_the_connection_the_model_evaluates(capsys, fmt):
     """With every parameter given, each printed entry is a closed form in α1, α2 alone whose
     value at a shape is the generated model's A there (the python and C text evaluated as
     Python, the srepr one rebuilt by SymPy)."""
-    import math
-
     import sympy as sp
 
     from swimgeom.derivation.numeric import numeric_swimmer
