@@ -3,7 +3,10 @@ each passes what it is given to its step unchanged, checks what it can before an
 defaults to the settings the workflow runs (config/config.yaml, the default study). The steps
 themselves are tested against the physics elsewhere; here they are recorded, not run."""
 
+import argparse
+import io
 import json
+import os
 from pathlib import Path
 from types import SimpleNamespace
 
@@ -123,8 +126,6 @@ def test_a_command_without_a_required_option_is_refused(command, capsys):
 def test_stated_defaults_are_the_parsers():
     """Where an option's help, as --help prints it, states its default, the parser has that
     default (None: the command resolves it, as the help says)."""
-    import argparse
-
     checked = 0
     sub = next(a for a in parser()._actions if isinstance(a, argparse._SubParsersAction))
     for command, p in sub.choices.items():
@@ -396,14 +397,10 @@ class _Meminfo:
         assert path == "/proc/meminfo"
         if self.text is None:
             raise OSError("no /proc")
-        import io
-
         return io.StringIO(self.text)
 
 
 def test_available_memory_is_the_kernels_estimate_or_all_memory(monkeypatch):
-    import os
-
     monkeypatch.setattr(
         cli, "open", _Meminfo("MemTotal: 9 kB\nMemAvailable:    2048 kB\n"), raising=False
     )
