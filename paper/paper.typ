@@ -310,7 +310,8 @@ resistive force theory's, slowly, like $1 slash ln(a slash b)$; the Purcell peak
 
 #let dash(x) = if x == none [–] else [#r(x, d: 4)]
 #float-table(
-  [Slenderness: the spheroids' drag against resistive force theory's, and the Purcell peaks.],
+  [Slenderness: the spheroids' drag against resistive force theory's, and the Purcell peaks
+  (RFT, $r = 2$: #r(low.peak_dx, d: 4)).],
   columns: 5,
   align: right,
   [$a slash b$], [drag ratio], [rotational drag / RFT's], [peak $Delta x$, decoupled], [peak $Delta x$, coupled],
@@ -319,7 +320,6 @@ resistive force theory's, slowly, like $1 slash ln(a slash b)$; the Purcell peak
     dash(row.decoupled_peak_dx), dash(row.coupled_peak_dx),
   )).flatten(),
 ) <tab-slenderness>
-RFT ($r = 2$): peak #r(low.peak_dx, d: 4).
 
 #fig("fig16_slenderness") <fig16>
 
